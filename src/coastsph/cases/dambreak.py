@@ -1,0 +1,49 @@
+"""The paper's dam break (its Fig. 1): a 1 m x 2 m water column against the left wall of a
+4 m long dry tank, released at t = 0 (Koshizuka & Oka 1996 geometry)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..eos import hydrostatic_density
+from ..geometry import fluid_block, tank
+from ..model import Domain, Model
+from ..params import DamBreakCase
+from ..particles import FLUID, Particles
+
+
+def build_particles(case: DamBreakCase, B: float) -> Particles:
+    dx = case.spacing
+    ph = case.physics
+    fluid = fluid_block(0.0, case.column_width, 0.0, case.column_height, dx)
+    walls = tank(case.tank_length, case.tank_height, dx, ph.boundary_layers)
+    p = fluid.concat(walls)
+    p.rho[:] = hydrostatic_density(p.z, case.column_height, ph.rho0, ph.gravity, B, ph.gamma)
+    # walls above the water and beside the column: hydrostatic only where they face water
+    p.rho[(p.kind != FLUID) & (p.x > case.column_width + dx)] = ph.rho0
+    p.rho[(p.kind != FLUID) & (p.x > case.column_width + dx)] = hydrostatic_density(
+        p.z[(p.kind != FLUID) & (p.x > case.column_width + dx)], 0.0, ph.rho0, ph.gravity, B, ph.gamma)
+    p.mass[:] = ph.rho0 * dx * dx
+    return p
+
+
+def build_model(case: DamBreakCase) -> Model:
+    from ..eos import tait_b
+    from ..params import sound_speed
+    ph = case.physics
+    c0 = sound_speed(ph, case.column_height)
+    B = tait_b(c0, ph.rho0, ph.gamma)
+    p = build_particles(case, B)
+    margin = (ph.boundary_layers + 2) * case.spacing
+    dom = Domain(-margin, case.tank_length + margin, -margin, case.tank_height + 4 * margin)
+    return Model(p, ph, case.spacing, case.column_height, dom, time_params=case.time)
+
+
+def surge_front(model: Model) -> float:
+    """Front position (m from the back wall): the largest x of the fluid particles within 2
+    spacings of the floor, as DualSPHysics' and PySPH's dam-break examples measure it."""
+    p = model.particles
+    sel = (p.kind == FLUID) & (p.z < 2 * model.spacing + 0.5 * model.spacing)
+    if not np.any(sel):
+        return float("nan")
+    return float(p.x[sel].max())

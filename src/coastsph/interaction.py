@@ -1,0 +1,223 @@
+"""The fused neighbour loops of one force evaluation.
+
+:func:`build_interaction` is a small factory: the model options (viscosity kind, SPS on/off,
+XSPH on/off) are closure constants, so Numba compiles one specialised loop per combination with
+dead branches removed, and caches each on disk.  Each loop is a *gather*: particle ``a`` sums the
+contributions of its neighbours into its own slots only, so a parallel ``prange`` over ``a`` gives
+the same result for any thread count (no racy scatter-adds).
+
+Two passes per force evaluation when SPS is on:
+1. :func:`sps_pass` - velocity gradient (Eq. 9) of every fluid particle from its fluid neighbours
+   and the SPS stress tau (Eq. 7-8);
+2. :func:`force_pass` - continuity (Eq. 12), pressure (Eq. 5), viscosity (Eq. 6 or Monaghan),
+   SPS divergence (Eq. 10), XSPH (Eq. 11) and the time-step criteria.
+
+Scalar parameters travel in one float64 array ``prm``, indexed by the constants below.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from .kernels import wendland_fac, wendland_w
+from .neighbours import cell_of
+from .terms.continuity import continuity_pair
+from .terms.pressure import pressure_pair
+from .terms.sps import sps_stress
+from .terms.viscosity import artificial_pair, laminar_pair
+from .terms.xsph import xsph_pair
+
+FLUID = 0
+FIXED = 1
+MOVING = 2
+
+# indices into prm
+P_H, P_ALPHA, P_NU0, P_AVISC, P_C0, P_RHO0, P_GAMMA, P_G, P_EPS, P_ETA2, P_CSDL2, P_CIDL2 = range(12)
+N_PRM = 12
+
+_CACHE: dict = {}
+
+
+def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool = True):
+    """Return ``(sps_pass, force_pass)`` compiled for the given options."""
+    key = (viscosity, bool(sps), bool(xsph))
+    if key in _CACHE:
+        return _CACHE[key]
+    if viscosity not in ("laminar", "artificial"):
+        raise ValueError(f"unknown viscosity {viscosity!r}")
+    use_laminar = viscosity == "laminar"
+    use_sps = bool(sps)
+    use_xsph = bool(xsph)
+
+    @njit(parallel=True, cache=True)
+    def sps_pass(x, z, u, w, rho, mass, kind, cell_start, xmin, zmin, cell, ncx, ncz, prm,
+                 txx, txz, tzz, nut):
+        n = x.shape[0]
+        inv = 1.0 / cell
+        h = prm[P_H]
+        alpha = prm[P_ALPHA]
+        r2max = 4.0 * h * h
+        cs_dl2 = prm[P_CSDL2]
+        ci_dl2 = prm[P_CIDL2]
+        for a in prange(n):
+            if kind[a] != FLUID:
+                txx[a] = 0.0
+                txz[a] = 0.0
+                tzz[a] = 0.0
+                nut[a] = 0.0
+                continue
+            xa = x[a]
+            za = z[a]
+            ua = u[a]
+            wa = w[a]
+            dudx = 0.0
+            dudz = 0.0
+            dwdx = 0.0
+            dwdz = 0.0
+            cxa, cza = cell_of(xa, za, xmin, zmin, inv, ncx, ncz)
+            for cz in range(max(cza - 1, 0), min(cza + 2, ncz)):
+                row = cz * ncx
+                for b in range(cell_start[row + max(cxa - 1, 0)],
+                               cell_start[row + min(cxa + 1, ncx - 1) + 1]):
+                    dx = xa - x[b]
+                    dz = za - z[b]
+                    r2 = dx * dx + dz * dz
+                    if r2 >= r2max or b == a or kind[b] != FLUID:
+                        continue
+                    fac = wendland_fac(math.sqrt(r2), h, alpha) * mass[b] / rho[b]
+                    gx = fac * dx
+                    gz = fac * dz
+                    du = u[b] - ua
+                    dw = w[b] - wa
+                    dudx += du * gx
+                    dudz += du * gz
+                    dwdx += dw * gx
+                    dwdz += dw * gz
+            t1, t2, t3, nt = sps_stress(dudx, dudz, dwdx, dwdz, rho[a], cs_dl2, ci_dl2)
+            txx[a] = t1
+            txz[a] = t2
+            tzz[a] = t3
+            nut[a] = nt
+
+    @njit(parallel=True, cache=True)
+    def force_pass(x, z, u, w, rho, p, mass, kind, txx, txz, tzz, cell_start, xmin, zmin, cell,
+                   ncx, ncz, prm, ax, az, drho, vx, vz, visc_max):
+        n = x.shape[0]
+        inv = 1.0 / cell
+        h = prm[P_H]
+        alpha = prm[P_ALPHA]
+        nu0 = prm[P_NU0]
+        avisc = prm[P_AVISC]
+        c0 = prm[P_C0]
+        rho0 = prm[P_RHO0]
+        gam = prm[P_GAMMA]
+        g = prm[P_G]
+        eps = prm[P_EPS]
+        eta2 = prm[P_ETA2]
+        r2max = 4.0 * h * h
+        cexp = 0.5 * (gam - 1.0)
+        for a in prange(n):
+            xa = x[a]
+            za = z[a]
+            ua = u[a]
+            wa = w[a]
+            rhoa = rho[a]
+            fluid_a = kind[a] == FLUID
+            pa = p[a] / (rhoa * rhoa)
+            ca = c0 * (rhoa / rho0) ** cexp
+            sa_xx = txx[a] / (rhoa * rhoa)
+            sa_xz = txz[a] / (rhoa * rhoa)
+            sa_zz = tzz[a] / (rhoa * rhoa)
+            fx = 0.0
+            fz = 0.0
+            dr = 0.0
+            xu = 0.0
+            xw = 0.0
+            vmax = 0.0
+            cxa, cza = cell_of(xa, za, xmin, zmin, inv, ncx, ncz)
+            for cz in range(max(cza - 1, 0), min(cza + 2, ncz)):
+                row = cz * ncx
+                for b in range(cell_start[row + max(cxa - 1, 0)],
+                               cell_start[row + min(cxa + 1, ncx - 1) + 1]):
+                    dx = xa - x[b]
+                    dz = za - z[b]
+                    r2 = dx * dx + dz * dz
+                    if r2 >= r2max or b == a:
+                        continue
+                    fluid_b = kind[b] == FLUID
+                    if not fluid_a and not fluid_b:
+                        # boundary-boundary pairs: only relative motion changes density
+                        if kind[a] != MOVING and kind[b] != MOVING:
+                            continue
+                    r = math.sqrt(r2)
+                    fac = wendland_fac(r, h, alpha)
+                    gx = fac * dx
+                    gz = fac * dz
+                    mb = mass[b]
+                    rhob = rho[b]
+                    dux = ua - u[b]
+                    duz = wa - w[b]
+                    dr += continuity_pair(mb, dux, duz, gx, gz)
+                    if not fluid_a:
+                        continue
+                    udotr = dux * dx + duz * dz
+                    mu = abs(h * udotr / (r2 + eta2))
+                    if mu > vmax:
+                        vmax = mu
+                    s = pressure_pair(mb, pa, p[b] / (rhob * rhob))
+                    if not use_laminar:
+                        cb = c0 * (rhob / rho0) ** cexp
+                        s += artificial_pair(mb, avisc, h, 0.5 * (ca + cb), rhoa, rhob, udotr, r2, eta2)
+                    fx += s * gx
+                    fz += s * gz
+                    if use_laminar:
+                        lv = laminar_pair(mb, nu0, rhoa, rhob, dx * gx + dz * gz, r2, eta2)
+                        fx += lv * dux
+                        fz += lv * duz
+                    if fluid_b:
+                        if use_sps:
+                            ib2 = 1.0 / (rhob * rhob)
+                            sxx = sa_xx + txx[b] * ib2
+                            sxz = sa_xz + txz[b] * ib2
+                            szz = sa_zz + tzz[b] * ib2
+                            fx += mb * (sxx * gx + sxz * gz)
+                            fz += mb * (sxz * gx + szz * gz)
+                        if use_xsph:
+                            xs = xsph_pair(mb, rhoa, rhob, wendland_w(r, h, alpha))
+                            xu -= xs * dux
+                            xw -= xs * duz
+            drho[a] = dr
+            visc_max[a] = vmax
+            if fluid_a:
+                ax[a] = fx
+                az[a] = fz - g
+                vx[a] = ua + eps * xu
+                vz[a] = wa + eps * xw
+            else:
+                ax[a] = 0.0
+                az[a] = 0.0
+                vx[a] = ua
+                vz[a] = wa
+
+    _CACHE[key] = (sps_pass, force_pass)
+    return sps_pass, force_pass
+
+
+@njit(parallel=True, cache=True)
+def timestep_limits(ax, az, visc_max, rho, kind, h, c0, rho0, gamma):
+    """Force and CFL-viscous limits of Monaghan & Kos (1999), as in SPHysics (s):
+    dt_f = min_a sqrt(h / |f_a|),  dt_cv = min_a h / (c_a + max_b |h u_ab.r_ab / (r_ab^2 + eta^2)|)."""
+    n = ax.shape[0]
+    dtf = np.full(n, np.inf)
+    dtcv = np.full(n, np.inf)
+    cexp = 0.5 * (gamma - 1.0)
+    for i in prange(n):
+        if kind[i] == FLUID:
+            f = math.sqrt(ax[i] * ax[i] + az[i] * az[i])
+            if f > 0.0:
+                dtf[i] = math.sqrt(h / f)
+            dtcv[i] = h / (c0 * (rho[i] / rho0) ** cexp + visc_max[i])
+    return dtf.min(), dtcv.min()

@@ -1,0 +1,64 @@
+"""Smoothing kernels (2-D).
+
+The paper's Eq. 3 is the Wendland (1995) C2 kernel, W = alpha_d (1 - q/2)^4 (2q + 1), 0 <= q <= 2,
+q = r/h.  The extracted text prints the 2-D normalisation as "7 pi h^2 / 4"; the correct value,
+which makes the kernel integrate to one, is alpha_d = 7 / (4 pi h^2) (Wendland 1995; Crespo et
+al. 2015, DualSPHysics).  Support is 2h.
+
+Pair functions are ``@njit(inline="always")`` so that the fused neighbour loop
+(:mod:`coastsph.interaction`) pays no call overhead.  ``fac`` returns (dW/dr)/r, so that the
+gradient is simply ``grad_a W_ab = fac * (r_a - r_b)``; it is finite at r = 0.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+
+def wendland_alpha(h: float) -> float:
+    """2-D normalisation alpha_d = 7/(4 pi h^2) (1/m^2)."""
+    return 7.0 / (4.0 * math.pi * h * h)
+
+
+@njit(inline="always", cache=True)
+def wendland_w(r, h, alpha):
+    """W(r, h) of Eq. 3 (1/m^2); zero for r >= 2h."""
+    q = r / h
+    if q >= 2.0:
+        return 0.0
+    t = 1.0 - 0.5 * q
+    t2 = t * t
+    return alpha * t2 * t2 * (2.0 * q + 1.0)
+
+
+@njit(inline="always", cache=True)
+def wendland_fac(r, h, alpha):
+    """(dW/dr)/r (1/m^4): dW/dr = -5 alpha q (1 - q/2)^3 / h, so (dW/dr)/r = -5 alpha (1-q/2)^3/h^2."""
+    q = r / h
+    if q >= 2.0:
+        return 0.0
+    t = 1.0 - 0.5 * q
+    return -5.0 * alpha * t * t * t / (h * h)
+
+
+@njit(cache=True)
+def kernel_values(r, h):
+    """Vectorised W for tests and probes."""
+    alpha = 7.0 / (4.0 * math.pi * h * h)
+    out = np.empty(r.shape[0])
+    for i in range(r.shape[0]):
+        out[i] = wendland_w(r[i], h, alpha)
+    return out
+
+
+@njit(cache=True)
+def kernel_gradient_factors(r, h):
+    """Vectorised (dW/dr)/r for tests."""
+    alpha = 7.0 / (4.0 * math.pi * h * h)
+    out = np.empty(r.shape[0])
+    for i in range(r.shape[0]):
+        out[i] = wendland_fac(r[i], h, alpha)
+    return out

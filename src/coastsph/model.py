@@ -1,0 +1,257 @@
+"""The model: particle state plus one ``step(dt)``.
+
+One step of the Monaghan (1989) predictor-corrector, in the form used by SPHysics:
+
+    sort particles by cell (neighbour search), apply the density filter every N steps,
+    F^n      = forces(state^n)
+    state*   = state^n + dt/2 F^n                     (predictor, t + dt/2)
+    F*       = forces(state*)
+    state^n+1/2 = state^n + dt/2 F*;  state^n+1 = 2 state^n+1/2 - state^n = state^n + dt F*
+
+so each step makes two force evaluations.  Positions move with the XSPH velocity (Eq. 11).
+Fixed boundary particles keep their position and evolve density by Eq. 12 (dynamic boundary
+particles, Crespo et al. 2007); their density is not allowed below rho0 (as in DualSPHysics,
+which keeps walls from attracting fluid).  Moving boundary particles take position and velocity
+from their group's motion function at each stage.
+
+The model holds physics only: no file, no schedule, no progress bar (those live in
+:mod:`coastsph.simulation`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from numba import njit, prange
+
+from .eos import pressures, tait_b
+from .filters import density_filter
+from .interaction import (N_PRM, P_ALPHA, P_AVISC, P_C0, P_CIDL2, P_CSDL2, P_EPS, P_ETA2, P_G,
+                          P_GAMMA, P_H, P_NU0, P_RHO0, build_interaction, timestep_limits)
+from .kernels import wendland_alpha
+from .neighbours import Grid, sort_by_cell
+from .params import PhysicsParams, TimeParams, sound_speed
+from .particles import FIXED, FLUID, MOVING, Particles
+
+SKIN = 0.1  # extra cell width, in units of h, so one cell sort serves both stages of a step
+
+
+@dataclass
+class Domain:
+    """Box (m) that particles must stay in; the cell grid covers it."""
+
+    xmin: float
+    xmax: float
+    zmin: float
+    zmax: float
+
+
+@njit(parallel=True, cache=True)
+def _advance(x0, z0, u0, w0, rho0_, vx, vz, ax, az, drho, kind, dt, rho_ref, x, z, u, w, rho):
+    """state = state0 + dt * F for fluid; boundary: density only, clamped at rho0."""
+    for i in prange(x0.shape[0]):
+        if kind[i] == 0:
+            x[i] = x0[i] + dt * vx[i]
+            z[i] = z0[i] + dt * vz[i]
+            u[i] = u0[i] + dt * ax[i]
+            w[i] = w0[i] + dt * az[i]
+            rho[i] = rho0_[i] + dt * drho[i]
+        else:
+            x[i] = x0[i]
+            z[i] = z0[i]
+            u[i] = u0[i]
+            w[i] = w0[i]
+            r = rho0_[i] + dt * drho[i]
+            rho[i] = r if r > rho_ref else rho_ref
+
+
+@njit(parallel=True, cache=True)
+def _max_displacement2(x0, z0, x1, z1):
+    n = x0.shape[0]
+    d = np.zeros(n)
+    for i in prange(n):
+        dx = x1[i] - x0[i]
+        dz = z1[i] - z0[i]
+        d[i] = dx * dx + dz * dz
+    return d.max() if n else 0.0
+
+
+@dataclass
+class Forces:
+    ax: np.ndarray
+    az: np.ndarray
+    drho: np.ndarray
+    vx: np.ndarray
+    vz: np.ndarray
+    visc_max: np.ndarray
+    p: np.ndarray
+    txx: np.ndarray
+    txz: np.ndarray
+    tzz: np.ndarray
+    nut: np.ndarray
+
+    @classmethod
+    def zeros(cls, n: int) -> "Forces":
+        return cls(*(np.zeros(n) for _ in range(11)))
+
+
+@dataclass
+class Model:
+    """WCSPH-LES state and physics.
+
+    Parameters: ``particles``; ``physics`` (:class:`PhysicsParams`); ``spacing`` (m, the initial
+    particle spacing Delta); ``depth`` (m, h0 for the speed of sound); ``domain`` (m);
+    ``motions`` maps a moving group id to a motion (:mod:`coastsph.motion`).
+    """
+
+    particles: Particles
+    physics: PhysicsParams
+    spacing: float
+    depth: float
+    domain: Domain
+    motions: dict = field(default_factory=dict)
+    time_params: TimeParams = field(default_factory=TimeParams)
+    time: float = 0.0
+    iteration: int = 0
+
+    def __post_init__(self):
+        ph = self.physics
+        self.h = ph.h_factor * self.spacing
+        self.c0 = sound_speed(ph, self.depth)
+        self.B = tait_b(self.c0, ph.rho0, ph.gamma)
+        self.prm = np.zeros(N_PRM)
+        self.prm[P_H] = self.h
+        self.prm[P_ALPHA] = wendland_alpha(self.h)
+        self.prm[P_NU0] = ph.nu0
+        self.prm[P_AVISC] = ph.alpha_visc
+        self.prm[P_C0] = self.c0
+        self.prm[P_RHO0] = ph.rho0
+        self.prm[P_GAMMA] = ph.gamma
+        self.prm[P_G] = ph.gravity
+        self.prm[P_EPS] = ph.xsph_eps
+        self.prm[P_ETA2] = 0.01 * self.h * self.h
+        self.prm[P_CSDL2] = (ph.cs_smagorinsky * self.spacing) ** 2
+        self.prm[P_CIDL2] = ph.ci_blinn * self.spacing ** 2
+        self._sps_pass, self._force_pass = build_interaction(ph.viscosity, ph.sps, ph.xsph_eps > 0)
+        d = self.domain
+        self.grid = Grid.covering(d.xmin, d.xmax, d.zmin, d.zmax, (2.0 + SKIN) * self.h)
+        self._alloc()
+        self.dt_limits = (math.inf, math.inf, math.inf)
+        self.filter_applications = 0
+        self._apply_motions(self.particles, self.time)
+
+    # ------------------------------------------------------------------ helpers
+    def _alloc(self):
+        n = len(self.particles)
+        self.F = Forces.zeros(n)
+        self.half = self.particles.copy()
+        self._rho_tmp = np.zeros(n)
+
+    @property
+    def n(self) -> int:
+        return len(self.particles)
+
+    def _sort(self, *extra: Particles):
+        p = self.particles
+        g = self.grid
+        order, cs = sort_by_cell(p.x, p.z, g)
+        if not np.all(order[1:] > order[:-1]):
+            p.permute(order)
+            for e in extra:
+                e.permute(order)
+        self.cell_start = cs
+
+    def _apply_motions(self, p: Particles, t: float):
+        for gid, motion in self.motions.items():
+            sel = np.nonzero((p.kind == MOVING) & (p.group == gid))[0]
+            if sel.size == 0:
+                continue
+            x, z, u, w = motion.state(t, p.xref[sel], p.zref[sel])
+            p.x[sel] = x
+            p.z[sel] = z
+            p.u[sel] = u
+            p.w[sel] = w
+
+    def pressure(self, rho: np.ndarray | None = None) -> np.ndarray:
+        """Tait pressure (Pa) of the current (or given) densities."""
+        rho = self.particles.rho if rho is None else rho
+        out = np.empty_like(rho)
+        pressures(rho, self.B, self.physics.rho0, self.physics.gamma, out)
+        return out
+
+    def compute_forces(self, s: Particles) -> Forces:
+        """One force evaluation on state ``s`` (sorted like the cell lists)."""
+        F = self.F
+        g = self.grid
+        ph = self.physics
+        pressures(s.rho, self.B, ph.rho0, ph.gamma, F.p)
+        if ph.sps:
+            self._sps_pass(s.x, s.z, s.u, s.w, s.rho, s.mass, s.kind, self.cell_start, g.xmin,
+                           g.zmin, g.cell, g.ncx, g.ncz, self.prm, F.txx, F.txz, F.tzz, F.nut)
+        self._force_pass(s.x, s.z, s.u, s.w, s.rho, F.p, s.mass, s.kind, F.txx, F.txz, F.tzz,
+                         self.cell_start, g.xmin, g.zmin, g.cell, g.ncx, g.ncz, self.prm,
+                         F.ax, F.az, F.drho, F.vx, F.vz, F.visc_max)
+        return F
+
+    def apply_density_filter(self):
+        p = self.particles
+        g = self.grid
+        density_filter(p.x, p.z, p.rho, p.mass, p.kind, self.cell_start, g.xmin, g.zmin, g.cell,
+                       g.ncx, g.ncz, self.h, self.physics.density_filter == "mls", self._rho_tmp)
+        p.rho, self._rho_tmp = self._rho_tmp, p.rho
+        self.filter_applications += 1
+
+    # ------------------------------------------------------------------ the step
+    def step(self, dt: float) -> None:
+        """Advance the state by ``dt`` seconds (two force evaluations)."""
+        p = self.particles
+        half = self.half
+        self._sort(half)
+        ph = self.physics
+        if ph.density_filter != "none" and ph.filter_every > 0 and self.iteration > 0 \
+                and self.iteration % ph.filter_every == 0:
+            self.apply_density_filter()
+        F = self.compute_forces(p)
+        _advance(p.x, p.z, p.u, p.w, p.rho, F.vx, F.vz, F.ax, F.az, F.drho, p.kind, 0.5 * dt,
+                 ph.rho0, half.x, half.z, half.u, half.w, half.rho)
+        self._apply_motions(half, self.time + 0.5 * dt)
+        margin = 0.5 * SKIN * self.h
+        if _max_displacement2(p.x, p.z, half.x, half.z) > margin * margin:
+            # a particle moved too far for the cell lists of state n: re-sort on state*
+            order, cs = sort_by_cell(half.x, half.z, self.grid)
+            half.permute(order)
+            p.permute(order)
+            self.cell_start = cs
+        F = self.compute_forces(half)
+        _advance(p.x, p.z, p.u, p.w, p.rho, F.vx, F.vz, F.ax, F.az, F.drho, p.kind, dt,
+                 ph.rho0, p.x, p.z, p.u, p.w, p.rho)
+        self.time += dt
+        self.iteration += 1
+        self._apply_motions(p, self.time)
+        dtf, dtcv = timestep_limits(F.ax, F.az, F.visc_max, half.rho, half.kind, self.h, self.c0,
+                                    ph.rho0, ph.gamma)
+        nut_max = float(F.nut.max()) if ph.sps and self.n else 0.0
+        dtv = self.h * self.h / (ph.nu0 + nut_max) if (ph.nu0 + nut_max) > 0 else math.inf
+        self.dt_limits = (dtf, dtcv, dtv)
+
+    def stable_dt(self) -> float:
+        """Adaptive dt from the last step's forces: cfl * min(dt_f, dt_cv) and 0.125 h^2/nu."""
+        tp = self.time_params
+        dtf, dtcv, dtv = self.dt_limits
+        if not math.isfinite(min(dtf, dtcv)):
+            dtcv = self.h / self.c0
+        return min(tp.cfl * min(dtf, dtcv), 0.125 * dtv)
+
+    # ------------------------------------------------------------------ diagnostics
+    def fluid_mass(self) -> float:
+        p = self.particles
+        return float(p.mass[p.kind == FLUID].sum())
+
+    def summary(self) -> dict:
+        p = self.particles
+        return {
+            "fluid": p.count(FLUID), "fixed": p.count(FIXED), "moving": p.count(MOVING),
+            "h": self.h, "c0": self.c0, "B": self.B,
+        }

@@ -1,0 +1,49 @@
+"""Prescribed motions of moving boundary particles (wave paddles, pistons, test walls).
+
+A motion is any object with ``state(t, xref, zref) -> (x, z, u, w)``: positions (m) and velocities
+(m/s) at time t (s) of particles whose rest positions are ``xref, zref``.  The model calls it for
+each moving group at every stage of every step.  To add a wave maker, write a class with that
+method (a rigid translation only needs :class:`Translation` with a displacement function).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable, Protocol
+
+import numpy as np
+
+
+class Motion(Protocol):
+    def state(self, t: float, xref: np.ndarray, zref: np.ndarray): ...
+
+
+@dataclass
+class Translation:
+    """Rigid horizontal/vertical translation: displacement X(t), Z(t) (m), velocity U(t), W(t)."""
+
+    displacement: Callable[[float], tuple[float, float]]
+    velocity: Callable[[float], tuple[float, float]]
+
+    def state(self, t, xref, zref):
+        dx, dz = self.displacement(t)
+        u, w = self.velocity(t)
+        return xref + dx, zref + dz, np.full(xref.shape, u), np.full(xref.shape, w)
+
+
+def constant_velocity(u: float, w: float = 0.0, start: float = 0.0) -> Translation:
+    """Moves at (u, w) m/s from time ``start`` (s); at rest before."""
+    return Translation(
+        displacement=lambda t: (u * max(t - start, 0.0), w * max(t - start, 0.0)),
+        velocity=lambda t: (u, w) if t >= start else (0.0, 0.0),
+    )
+
+
+def sinusoidal_piston(stroke: float, period: float) -> Translation:
+    """X(t) = (stroke/2) sin(2 pi t / T): a monochromatic piston paddle, no ramp (m, s)."""
+    om = 2.0 * math.pi / period
+    return Translation(
+        displacement=lambda t: (0.5 * stroke * math.sin(om * t), 0.0),
+        velocity=lambda t: (0.5 * stroke * om * math.cos(om * t), 0.0),
+    )

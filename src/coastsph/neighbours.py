@@ -1,0 +1,133 @@
+"""Cell-linked-list neighbour search.
+
+The domain box is cut into square cells of side ``cell >= 2h`` (the kernel support).  Particles
+are kept sorted by cell index ``cz * ncx + cx`` (counting sort, O(N)), so the particles of one row
+of three neighbouring cells form one contiguous range of the arrays: a particle's candidates are
+three contiguous slices, read with unit stride.  ``cell_start[c] .. cell_start[c+1]`` are the
+particles of cell ``c``.  Particles outside the box are clamped into the edge cells (the
+simulation's domain check reports or removes them before that matters).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit, prange
+
+
+@dataclass(frozen=True)
+class Grid:
+    """A uniform cell grid: origin (m), cell side (m), cell counts."""
+
+    xmin: float
+    zmin: float
+    cell: float
+    ncx: int
+    ncz: int
+
+    @classmethod
+    def covering(cls, xmin: float, xmax: float, zmin: float, zmax: float, cell: float) -> "Grid":
+        ncx = max(1, int(np.ceil((xmax - xmin) / cell)))
+        ncz = max(1, int(np.ceil((zmax - zmin) / cell)))
+        return cls(float(xmin), float(zmin), float(cell), ncx, ncz)
+
+    @property
+    def ncells(self) -> int:
+        return self.ncx * self.ncz
+
+
+@njit(inline="always", cache=True)
+def cell_of(x, z, xmin, zmin, inv_cell, ncx, ncz):
+    cx = int((x - xmin) * inv_cell)
+    cz = int((z - zmin) * inv_cell)
+    if cx < 0:
+        cx = 0
+    elif cx >= ncx:
+        cx = ncx - 1
+    if cz < 0:
+        cz = 0
+    elif cz >= ncz:
+        cz = ncz - 1
+    return cx, cz
+
+
+@njit(parallel=True, cache=True)
+def cell_ids(x, z, xmin, zmin, cell, ncx, ncz):
+    inv = 1.0 / cell
+    out = np.empty(x.shape[0], dtype=np.int64)
+    for i in prange(x.shape[0]):
+        cx, cz = cell_of(x[i], z[i], xmin, zmin, inv, ncx, ncz)
+        out[i] = cz * ncx + cx
+    return out
+
+
+@njit(cache=True)
+def counting_sort(ids, ncells):
+    """Stable permutation sorting ``ids`` and the CSR offsets ``cell_start`` (len ncells + 1)."""
+    n = ids.shape[0]
+    counts = np.zeros(ncells + 1, dtype=np.int64)
+    for i in range(n):
+        counts[ids[i] + 1] += 1
+    for c in range(ncells):
+        counts[c + 1] += counts[c]
+    cell_start = counts.copy()
+    fill = counts[:-1].copy()
+    order = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        c = ids[i]
+        order[fill[c]] = i
+        fill[c] += 1
+    return order, cell_start
+
+
+def sort_by_cell(x: np.ndarray, z: np.ndarray, grid: Grid):
+    """Return (order, cell_start) for positions x, z on ``grid``."""
+    ids = cell_ids(x, z, grid.xmin, grid.zmin, grid.cell, grid.ncx, grid.ncz)
+    return counting_sort(ids, grid.ncells)
+
+
+@njit(parallel=True, cache=True)
+def count_neighbours(x, z, cell_start, xmin, zmin, cell, ncx, ncz, radius):
+    """Number of other particles within ``radius`` of each particle (sorted arrays)."""
+    n = x.shape[0]
+    inv = 1.0 / cell
+    r2max = radius * radius
+    out = np.zeros(n, dtype=np.int64)
+    for a in prange(n):
+        cxa, cza = cell_of(x[a], z[a], xmin, zmin, inv, ncx, ncz)
+        k = 0
+        for cz in range(max(cza - 1, 0), min(cza + 2, ncz)):
+            row = cz * ncx
+            for b in range(cell_start[row + max(cxa - 1, 0)], cell_start[row + min(cxa + 1, ncx - 1) + 1]):
+                dx = x[a] - x[b]
+                dz = z[a] - z[b]
+                if b != a and dx * dx + dz * dz < r2max:
+                    k += 1
+        out[a] = k
+    return out
+
+
+@njit(cache=True)
+def neighbour_lists(x, z, cell_start, xmin, zmin, cell, ncx, ncz, radius):
+    """CSR neighbour lists (offsets, indices) within ``radius``; for tests and probes."""
+    counts = count_neighbours(x, z, cell_start, xmin, zmin, cell, ncx, ncz, radius)
+    n = x.shape[0]
+    offsets = np.zeros(n + 1, dtype=np.int64)
+    for a in range(n):
+        offsets[a + 1] = offsets[a] + counts[a]
+    idx = np.empty(offsets[n], dtype=np.int64)
+    inv = 1.0 / cell
+    r2max = radius * radius
+    for a in range(n):
+        cxa, cza = cell_of(x[a], z[a], xmin, zmin, inv, ncx, ncz)
+        k = offsets[a]
+        for cz in range(max(cza - 1, 0), min(cza + 2, ncz)):
+            row = cz * ncx
+            for b in range(cell_start[row + max(cxa - 1, 0)], cell_start[row + min(cxa + 1, ncx - 1) + 1]):
+                dx = x[a] - x[b]
+                dz = z[a] - z[b]
+                if b != a and dx * dx + dz * dz < r2max:
+                    idx[k] = b
+                    k += 1
+    return offsets, idx
