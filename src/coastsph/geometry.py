@@ -15,15 +15,19 @@ import numpy as np
 from .particles import FIXED, FLUID, MOVING, Particles
 
 
-def _along(a0: float, a1: float, dx: float, shift: float) -> np.ndarray:
+def _along(a0: float, a1: float, dx: float, faces: bool = False) -> np.ndarray:
+    """Points along [a0, a1]: cell centres (i + 1/2) dx, or the cell faces i dx including both
+    ends; either set is symmetric about the segment's middle."""
     n = int(np.floor((a1 - a0) / dx + 1e-9))
-    return a0 + (np.arange(n) + 0.5 + shift) * dx
+    if faces:
+        return a0 + np.arange(n + 1) * dx
+    return a0 + (np.arange(n) + 0.5) * dx
 
 
 def fluid_block(x0: float, x1: float, z0: float, z1: float, dx: float) -> Particles:
     """Fluid particles filling the rectangle [x0, x1] x [z0, z1] on a dx lattice."""
-    xs = _along(x0, x1, dx, 0.0)
-    zs = _along(z0, z1, dx, 0.0)
+    xs = _along(x0, x1, dx)
+    zs = _along(z0, z1, dx)
     X, Z = np.meshgrid(xs, zs)
     return Particles.new(X.ravel(), Z.ravel(), FLUID, group=0)
 
@@ -34,7 +38,7 @@ def wall_segment_vertical(x_surface: float, outward: int, z0: float, z1: float, 
     left of the fluid) or +1 (to the right); rows span z0..z1."""
     xs, zs = [], []
     for k in range(layers):
-        zk = _along(z0, z1, dx, 0.5 * (k % 2) - 0.25)
+        zk = _along(z0, z1, dx, faces=(k % 2 == 1))
         xs.append(np.full(zk.shape, x_surface + outward * (k + 0.5) * dx))
         zs.append(zk)
     return Particles.new(np.concatenate(xs), np.concatenate(zs), kind, group=group)
@@ -45,7 +49,7 @@ def wall_segment_horizontal(z_surface: float, outward: int, x0: float, x1: float
     """Wall particles below (``outward`` = -1) or above (+1) a horizontal surface."""
     xs, zs = [], []
     for k in range(layers):
-        xk = _along(x0, x1, dx, 0.5 * (k % 2) - 0.25)
+        xk = _along(x0, x1, dx, faces=(k % 2 == 1))
         xs.append(xk)
         zs.append(np.full(xk.shape, z_surface + outward * (k + 0.5) * dx))
     return Particles.new(np.concatenate(xs), np.concatenate(zs), kind, group=group)

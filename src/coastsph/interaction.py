@@ -102,105 +102,157 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
             tzz[a] = t3
             nut[a] = nt
 
-    @njit(parallel=True, cache=True)
-    def force_pass(x, z, u, w, rho, p, mass, kind, txx, txz, tzz, cell_start, xmin, zmin, cell,
-                   ncx, ncz, prm, ax, az, drho, vx, vz, visc_max):
-        n = x.shape[0]
-        inv = 1.0 / cell
-        h = prm[P_H]
-        alpha = prm[P_ALPHA]
-        nu0 = prm[P_NU0]
-        avisc = prm[P_AVISC]
-        c0 = prm[P_C0]
-        rho0 = prm[P_RHO0]
-        gam = prm[P_GAMMA]
-        g = prm[P_G]
-        eps = prm[P_EPS]
-        eta2 = prm[P_ETA2]
-        r2max = 4.0 * h * h
-        cexp = 0.5 * (gam - 1.0)
-        for a in prange(n):
-            xa = x[a]
-            za = z[a]
-            ua = u[a]
-            wa = w[a]
-            rhoa = rho[a]
-            fluid_a = kind[a] == FLUID
-            pa = p[a] / (rhoa * rhoa)
-            ca = c0 * (rhoa / rho0) ** cexp
-            sa_xx = txx[a] / (rhoa * rhoa)
-            sa_xz = txz[a] / (rhoa * rhoa)
-            sa_zz = tzz[a] / (rhoa * rhoa)
-            fx = 0.0
-            fz = 0.0
-            dr = 0.0
-            xu = 0.0
-            xw = 0.0
-            vmax = 0.0
-            cxa, cza = cell_of(xa, za, xmin, zmin, inv, ncx, ncz)
-            for cz in range(max(cza - 1, 0), min(cza + 2, ncz)):
-                row = cz * ncx
-                for b in range(cell_start[row + max(cxa - 1, 0)],
-                               cell_start[row + min(cxa + 1, ncx - 1) + 1]):
-                    dx = xa - x[b]
-                    dz = za - z[b]
-                    r2 = dx * dx + dz * dz
-                    if r2 >= r2max or b == a:
-                        continue
-                    fluid_b = kind[b] == FLUID
-                    if not fluid_a and not fluid_b:
-                        # boundary-boundary pairs: only relative motion changes density
-                        if kind[a] != MOVING and kind[b] != MOVING:
+    def make_force_pass(lagged_sps):
+        @njit(parallel=True, cache=True)
+        def force_pass_impl(x, z, u, w, rho, p, mass, kind, txx, txz, tzz, cell_start, xmin, zmin,
+                            cell, ncx, ncz, prm, ax, az, drho, vx, vz, visc_max,
+                            ntxx, ntxz, ntzz, nnut):
+            n = x.shape[0]
+            inv = 1.0 / cell
+            h = prm[P_H]
+            alpha = prm[P_ALPHA]
+            nu0 = prm[P_NU0]
+            avisc = prm[P_AVISC]
+            c0 = prm[P_C0]
+            rho0 = prm[P_RHO0]
+            gam = prm[P_GAMMA]
+            g = prm[P_G]
+            eps = prm[P_EPS]
+            eta2 = prm[P_ETA2]
+            cs_dl2 = prm[P_CSDL2]
+            ci_dl2 = prm[P_CIDL2]
+            r2max = 4.0 * h * h
+            cexp = 0.5 * (gam - 1.0)
+            for a in prange(n):
+                xa = x[a]
+                za = z[a]
+                ua = u[a]
+                wa = w[a]
+                rhoa = rho[a]
+                cxa, cza = cell_of(xa, za, xmin, zmin, inv, ncx, ncz)
+                cz0 = max(cza - 1, 0)
+                cz1 = min(cza + 2, ncz)
+                cx0 = max(cxa - 1, 0)
+                cx1 = min(cxa + 1, ncx - 1) + 1
+                dr = 0.0
+                if kind[a] != FLUID:
+                    # dynamic boundary particle: density from Eq. 12 only; fixed-fixed pairs
+                    # have u_ab = 0 and are skipped
+                    moving_a = kind[a] == MOVING
+                    for cz in range(cz0, cz1):
+                        row = cz * ncx
+                        for b in range(cell_start[row + cx0], cell_start[row + cx1]):
+                            if not moving_a and kind[b] == FIXED:
+                                continue
+                            dx = xa - x[b]
+                            dz = za - z[b]
+                            r2 = dx * dx + dz * dz
+                            if r2 >= r2max:
+                                continue
+                            fac = wendland_fac(math.sqrt(r2), h, alpha)
+                            dr += continuity_pair(mass[b], ua - u[b], wa - w[b], fac * dx, fac * dz)
+                    drho[a] = dr
+                    visc_max[a] = 0.0
+                    ax[a] = 0.0
+                    az[a] = 0.0
+                    vx[a] = ua
+                    vz[a] = wa
+                    if lagged_sps:
+                        ntxx[a] = 0.0
+                        ntxz[a] = 0.0
+                        ntzz[a] = 0.0
+                        nnut[a] = 0.0
+                    continue
+                ira2 = 1.0 / (rhoa * rhoa)
+                pa = p[a] * ira2
+                ca = c0 * (rhoa / rho0) ** cexp
+                sa_xx = txx[a] * ira2
+                sa_xz = txz[a] * ira2
+                sa_zz = tzz[a] * ira2
+                fx = 0.0
+                fz = 0.0
+                xu = 0.0
+                xw = 0.0
+                vmax = 0.0
+                dudx = 0.0
+                dudz = 0.0
+                dwdx = 0.0
+                dwdz = 0.0
+                for cz in range(cz0, cz1):
+                    row = cz * ncx
+                    for b in range(cell_start[row + cx0], cell_start[row + cx1]):
+                        dx = xa - x[b]
+                        dz = za - z[b]
+                        r2 = dx * dx + dz * dz
+                        if r2 >= r2max:
                             continue
-                    r = math.sqrt(r2)
-                    fac = wendland_fac(r, h, alpha)
-                    gx = fac * dx
-                    gz = fac * dz
-                    mb = mass[b]
-                    rhob = rho[b]
-                    dux = ua - u[b]
-                    duz = wa - w[b]
-                    dr += continuity_pair(mb, dux, duz, gx, gz)
-                    if not fluid_a:
-                        continue
-                    udotr = dux * dx + duz * dz
-                    mu = abs(h * udotr / (r2 + eta2))
-                    if mu > vmax:
-                        vmax = mu
-                    s = pressure_pair(mb, pa, p[b] / (rhob * rhob))
-                    if not use_laminar:
-                        cb = c0 * (rhob / rho0) ** cexp
-                        s += artificial_pair(mb, avisc, h, 0.5 * (ca + cb), rhoa, rhob, udotr, r2, eta2)
-                    fx += s * gx
-                    fz += s * gz
-                    if use_laminar:
-                        lv = laminar_pair(mb, nu0, rhoa, rhob, dx * gx + dz * gz, r2, eta2)
-                        fx += lv * dux
-                        fz += lv * duz
-                    if fluid_b:
-                        if use_sps:
-                            ib2 = 1.0 / (rhob * rhob)
-                            sxx = sa_xx + txx[b] * ib2
-                            sxz = sa_xz + txz[b] * ib2
-                            szz = sa_zz + tzz[b] * ib2
-                            fx += mb * (sxx * gx + sxz * gz)
-                            fz += mb * (sxz * gx + szz * gz)
-                        if use_xsph:
-                            xs = xsph_pair(mb, rhoa, rhob, wendland_w(r, h, alpha))
-                            xu -= xs * dux
-                            xw -= xs * duz
-            drho[a] = dr
-            visc_max[a] = vmax
-            if fluid_a:
+                        # b == a contributes exactly zero to every term (dx = dz = 0, u_aa = 0)
+                        r = math.sqrt(r2)
+                        fac = wendland_fac(r, h, alpha)
+                        gx = fac * dx
+                        gz = fac * dz
+                        mb = mass[b]
+                        rhob = rho[b]
+                        irb2 = 1.0 / (rhob * rhob)
+                        dux = ua - u[b]
+                        duz = wa - w[b]
+                        dr += continuity_pair(mb, dux, duz, gx, gz)
+                        udotr = dux * dx + duz * dz
+                        mu = abs(h * udotr / (r2 + eta2))
+                        if mu > vmax:
+                            vmax = mu
+                        s = pressure_pair(mb, pa, p[b] * irb2)
+                        if not use_laminar:
+                            cb = c0 * (rhob / rho0) ** cexp
+                            s += artificial_pair(mb, avisc, h, 0.5 * (ca + cb), rhoa, rhob, udotr,
+                                                 r2, eta2)
+                        fx += s * gx
+                        fz += s * gz
+                        if use_laminar:
+                            lv = laminar_pair(mb, nu0, rhoa, rhob, dx * gx + dz * gz, r2, eta2)
+                            fx += lv * dux
+                            fz += lv * duz
+                        if kind[b] == FLUID:
+                            if use_sps:
+                                sxx = sa_xx + txx[b] * irb2
+                                sxz = sa_xz + txz[b] * irb2
+                                szz = sa_zz + tzz[b] * irb2
+                                fx += mb * (sxx * gx + sxz * gz)
+                                fz += mb * (sxz * gx + szz * gz)
+                                if lagged_sps:
+                                    vb = mb / rhob
+                                    dudx -= vb * dux * gx
+                                    dudz -= vb * dux * gz
+                                    dwdx -= vb * duz * gx
+                                    dwdz -= vb * duz * gz
+                            if use_xsph:
+                                xs = xsph_pair(mb, rhoa, rhob, wendland_w(r, h, alpha))
+                                xu -= xs * dux
+                                xw -= xs * duz
+                drho[a] = dr
+                visc_max[a] = vmax
                 ax[a] = fx
                 az[a] = fz - g
                 vx[a] = ua + eps * xu
                 vz[a] = wa + eps * xw
-            else:
-                ax[a] = 0.0
-                az[a] = 0.0
-                vx[a] = ua
-                vz[a] = wa
+                if lagged_sps:
+                    t1, t2, t3, nt = sps_stress(dudx, dudz, dwdx, dwdz, rhoa, cs_dl2, ci_dl2)
+                    ntxx[a] = t1
+                    ntxz[a] = t2
+                    ntzz[a] = t3
+                    nnut[a] = nt
+        return force_pass_impl
+
+    _fp = make_force_pass(False)
+    force_pass_lagged = make_force_pass(True) if use_sps else None
+
+    @njit(cache=True)
+    def force_pass(x, z, u, w, rho, p, mass, kind, txx, txz, tzz, cell_start, xmin, zmin, cell,
+                   ncx, ncz, prm, ax, az, drho, vx, vz, visc_max):
+        _fp(x, z, u, w, rho, p, mass, kind, txx, txz, tzz, cell_start, xmin, zmin, cell, ncx, ncz,
+            prm, ax, az, drho, vx, vz, visc_max, txx, txz, tzz, visc_max)
+
+    force_pass.lagged = force_pass_lagged
 
     _CACHE[key] = (sps_pass, force_pass)
     return sps_pass, force_pass

@@ -135,6 +135,7 @@ class Model:
         self.prm[P_CSDL2] = (ph.cs_smagorinsky * self.spacing) ** 2
         self.prm[P_CIDL2] = ph.ci_blinn * self.spacing ** 2
         self._sps_pass, self._force_pass = build_interaction(ph.viscosity, ph.sps, ph.xsph_eps > 0)
+        self._lagged = ph.sps and ph.sps_lagged
         d = self.domain
         self.grid = Grid.covering(d.xmin, d.xmax, d.zmin, d.zmax, (2.0 + SKIN) * self.h)
         self._alloc()
@@ -146,6 +147,7 @@ class Model:
     def _alloc(self):
         n = len(self.particles)
         self.F = Forces.zeros(n)
+        self._tau_next = [np.zeros(n) for _ in range(4)]
         self.half = self.particles.copy()
         self._rho_tmp = np.zeros(n)
 
@@ -153,14 +155,20 @@ class Model:
     def n(self) -> int:
         return len(self.particles)
 
-    def _sort(self, *extra: Particles):
+    def _sort(self, *extra: Particles, by: Particles | None = None):
+        """Sort the state (and ``extra`` states, and the lagged SPS stress) by the cells of
+        ``by`` (default: the current state)."""
         p = self.particles
-        g = self.grid
-        order, cs = sort_by_cell(p.x, p.z, g)
+        src = p if by is None else by
+        order, cs = sort_by_cell(src.x, src.z, self.grid)
         if not np.all(order[1:] > order[:-1]):
             p.permute(order)
             for e in extra:
                 e.permute(order)
+            if self._lagged:
+                F = self.F
+                F.txx, F.txz, F.tzz, F.nut = (np.ascontiguousarray(a[order])
+                                              for a in (F.txx, F.txz, F.tzz, F.nut))
         self.cell_start = cs
 
     def _apply_motions(self, p: Particles, t: float):
@@ -187,6 +195,17 @@ class Model:
         g = self.grid
         ph = self.physics
         pressures(s.rho, self.B, ph.rho0, ph.gamma, F.p)
+        if self._lagged:
+            # SPS stress from the velocity gradient of the previous force evaluation, the new
+            # gradient gathered in the same neighbour walk (one walk per evaluation)
+            nt = self._tau_next
+            self._force_pass.lagged(
+                s.x, s.z, s.u, s.w, s.rho, F.p, s.mass, s.kind, F.txx, F.txz, F.tzz,
+                self.cell_start, g.xmin, g.zmin, g.cell, g.ncx, g.ncz, self.prm,
+                F.ax, F.az, F.drho, F.vx, F.vz, F.visc_max, nt[0], nt[1], nt[2], nt[3])
+            (F.txx, nt[0]), (F.txz, nt[1]), (F.tzz, nt[2]), (F.nut, nt[3]) = \
+                (nt[0], F.txx), (nt[1], F.txz), (nt[2], F.tzz), (nt[3], F.nut)
+            return F
         if ph.sps:
             self._sps_pass(s.x, s.z, s.u, s.w, s.rho, s.mass, s.kind, self.cell_start, g.xmin,
                            g.zmin, g.cell, g.ncx, g.ncz, self.prm, F.txx, F.txz, F.tzz, F.nut)
@@ -220,10 +239,7 @@ class Model:
         margin = 0.5 * SKIN * self.h
         if _max_displacement2(p.x, p.z, half.x, half.z) > margin * margin:
             # a particle moved too far for the cell lists of state n: re-sort on state*
-            order, cs = sort_by_cell(half.x, half.z, self.grid)
-            half.permute(order)
-            p.permute(order)
-            self.cell_start = cs
+            self._sort(half, by=half)
         F = self.compute_forces(half)
         _advance(p.x, p.z, p.u, p.w, p.rho, F.vx, F.vz, F.ax, F.az, F.drho, p.kind, dt,
                  ph.rho0, p.x, p.z, p.u, p.w, p.rho)

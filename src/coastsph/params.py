@@ -32,12 +32,19 @@ class PhysicsParams(StrictModel):
     gamma: float = _f(7.0, "-", "Tait exponent gamma (Eq. 13)", gt=1)
     sound_speed_factor: float = _f(
         16.0, "-", "k in c0 = k*sqrt(g*h0); k = 16 gives the paper's B = 256 g h0 rho0/gamma", gt=0)
-    h_factor: float = _f(1.3, "-", "smoothing length h = h_factor * particle spacing", gt=0.5, le=3.0)
+    h_factor: float = _f(
+        1.4, "-", "smoothing length h = h_factor * particle spacing; the paper uses 1.3, but with "
+        "dynamic boundaries 1.3 lets the fluid row on a floor slide unstably in still water "
+        "(tests/physics/test_still_water.py), so the default is 1.4 (DualSPHysics: 1.414)",
+        gt=0.5, le=3.0)
     viscosity: Literal["laminar", "artificial"] = _f(
         "laminar", "-", "'laminar' = Lo & Shao (Eq. 6); 'artificial' = Monaghan (1992)")
     nu0: float = _f(1.0e-6, "m^2/s", "kinematic viscosity of water for the laminar term (Eq. 6)", ge=0)
     alpha_visc: float = _f(0.01, "-", "Monaghan artificial-viscosity coefficient alpha", ge=0)
     sps: bool = _f(True, "-", "sub-particle-scale (Smagorinsky) turbulence stress (Eq. 7-9)")
+    sps_lagged: bool = _f(
+        False, "-", "form the SPS stress from the velocity gradient of the previous force "
+        "evaluation (one neighbour walk per evaluation, as DualSPHysics) instead of a fresh pass")
     cs_smagorinsky: float = _f(0.12, "-", "Smagorinsky constant Cs (Eq. 7)", ge=0)
     ci_blinn: float = _f(0.00066, "-", "isotropic SPS coefficient C_I of Blinn et al. (Eq. 7)", ge=0)
     xsph_eps: float = _f(0.5, "-", "XSPH coefficient epsilon (Eq. 11); 0 switches XSPH off", ge=0, le=1)

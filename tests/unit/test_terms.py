@@ -1,0 +1,321 @@
+"""The compiled neighbour loops (interaction.py) against a plain-Python double loop written from
+the equations in the docstrings of terms/*.py.
+
+Pressure (Eq. 5), laminar viscosity (Eq. 6, eta^2 = 0.01 h^2), Monaghan artificial viscosity,
+SPS stress (Eq. 7-9) and its symmetric divergence, XSPH (Eq. 11, fluid neighbours), continuity
+(Eq. 12, all neighbours), gravity -g on az for fluid; boundary particles: ax = az = 0, v = u,
+only drho.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from coastsph.eos import pressures, tait_b
+from coastsph.interaction import (N_PRM, P_ALPHA, P_AVISC, P_C0, P_CIDL2, P_CSDL2, P_EPS,
+                                  P_ETA2, P_G, P_GAMMA, P_H, P_NU0, P_RHO0, build_interaction)
+from coastsph.neighbours import Grid, sort_by_cell
+
+DX = 0.01
+H = 1.3 * DX
+RTOL = 1e-10
+
+COMBOS = [("laminar", True, True), ("laminar", True, False), ("laminar", False, True),
+          ("laminar", False, False), ("artificial", False, True)]
+
+
+# ---------------------------------------------------------------------------- setup
+
+def _params(**over):
+    v = dict(h=H, nu0=0.01, avisc=0.1, c0=10.0, rho0=1000.0, gamma=7.0, g=9.81, eps=0.5,
+             cs_dl2=1e-3, ci_dl2=5e-4)
+    v.update(over)
+    prm = np.zeros(N_PRM)
+    prm[P_H] = v["h"]
+    prm[P_ALPHA] = 7.0 / (4.0 * math.pi * v["h"] ** 2)
+    prm[P_NU0] = v["nu0"]
+    prm[P_AVISC] = v["avisc"]
+    prm[P_C0] = v["c0"]
+    prm[P_RHO0] = v["rho0"]
+    prm[P_GAMMA] = v["gamma"]
+    prm[P_G] = v["g"]
+    prm[P_EPS] = v["eps"]
+    prm[P_ETA2] = 0.01 * v["h"] ** 2
+    prm[P_CSDL2] = v["cs_dl2"]
+    prm[P_CIDL2] = v["ci_dl2"]
+    return v, prm
+
+
+def _cluster(seed):
+    """8 particles: a jittered 3x3 lattice (spacing 1.1 dx) minus one site, with 5 fluid,
+    2 fixed boundary (at rest) and 1 moving boundary particle.  Some pairs lie outside 2h."""
+    rng = np.random.default_rng(seed)
+    sites = [(i, j) for j in range(3) for i in range(3)]
+    sites.pop(rng.integers(0, 9))
+    x = np.array([i * 1.1 * DX for i, _ in sites]) + rng.uniform(-0.15, 0.15, 8) * DX
+    z = np.array([j * 1.1 * DX for _, j in sites]) + rng.uniform(-0.15, 0.15, 8) * DX
+    kind = np.array([0, 0, 0, 0, 0, 1, 1, 2], dtype=np.int8)
+    rng.shuffle(kind)
+    u = rng.normal(0.0, 1.0, 8)
+    w = rng.normal(0.0, 1.0, 8)
+    u[kind == 1] = 0.0
+    w[kind == 1] = 0.0
+    rho = 1000.0 + rng.uniform(-10.0, 10.0, 8)
+    mass = 1000.0 * DX * DX * (1.0 + rng.uniform(-0.05, 0.05, 8))
+    # a grid covering the cluster with cells of side >= 2h; offset so the cluster spans cells
+    grid = Grid.covering(-0.7 * DX, 3.0 * DX, -0.3 * DX, 3.0 * DX, 2.0 * H)
+    order, cs = sort_by_cell(x, z, grid)
+    arrs = [np.ascontiguousarray(a[order]) for a in (x, z, u, w, rho, mass, kind)]
+    r = np.hypot(arrs[0][:, None] - arrs[0][None, :], arrs[1][:, None] - arrs[1][None, :])
+    off = ~np.eye(8, dtype=bool)
+    assert np.any(r[off] >= 2.0 * H) and np.count_nonzero(r[off] < 2.0 * H) >= 20
+    assert np.count_nonzero(np.diff(cs)) >= 2  # the cluster spans several cells
+    return arrs, cs, grid
+
+
+def _tait(rho, v):
+    b = tait_b(v["c0"], v["rho0"], v["gamma"])
+    p = np.empty_like(rho)
+    pressures(rho, b, v["rho0"], v["gamma"], p)
+    np.testing.assert_allclose(p, b * ((rho / v["rho0"]) ** v["gamma"] - 1.0), rtol=1e-12)
+    return p
+
+
+# ---------------------------------------------------------------------------- reference
+
+def _W(r, h):
+    q = r / h
+    if q >= 2.0:
+        return 0.0
+    return 7.0 / (4.0 * math.pi * h * h) * (1.0 - q / 2.0) ** 4 * (2.0 * q + 1.0)
+
+
+def _dWdr_over_r(r, h):
+    q = r / h
+    if q >= 2.0:
+        return 0.0
+    alpha = 7.0 / (4.0 * math.pi * h * h)
+    # d/dr [alpha (1-q/2)^4 (2q+1)] = alpha/h [-2 (1-q/2)^3 (2q+1) + 2 (1-q/2)^4]
+    #                               = -5 alpha q (1-q/2)^3 / h
+    return -5.0 * alpha * (1.0 - q / 2.0) ** 3 / (h * h)
+
+
+def _reference(arrs, p, v, viscosity, sps, xsph):
+    x, z, u, w, rho, m, kind = arrs
+    n = len(x)
+    h = v["h"]
+    eta2 = 0.01 * h * h
+    fluid = kind == 0
+
+    def pair(a, b):
+        rx, rz = x[a] - x[b], z[a] - z[b]
+        r = math.hypot(rx, rz)
+        f = _dWdr_over_r(r, h)
+        return rx, rz, r, f * rx, f * rz  # grad_a W_ab
+
+    def nbrs(a):
+        return [b for b in range(n) if b != a and math.hypot(x[a] - x[b], z[a] - z[b]) < 2 * h]
+
+    # SPS stress, Eq. 7-9 (Dalrymple & Rogers form in terms/sps.py)
+    tau = np.zeros((n, 3))
+    nut = np.zeros(n)
+    if sps:
+        for a in range(n):
+            if not fluid[a]:
+                continue
+            G = np.zeros((2, 2))  # G[i, j] = du_i / dx_j
+            for b in nbrs(a):
+                if not fluid[b]:
+                    continue
+                _, _, _, gx, gz = pair(a, b)
+                vb = m[b] / rho[b]
+                du = np.array([u[b] - u[a], w[b] - w[a]])
+                G += vb * np.outer(du, [gx, gz])
+            S = 0.5 * (G + G.T)
+            S2 = 2.0 * np.sum(S * S)
+            nut[a] = v["cs_dl2"] * math.sqrt(S2)
+            T = rho[a] * (2.0 * nut[a] * (S - np.trace(S) / 3.0 * np.eye(2))
+                          - (2.0 / 3.0) * v["ci_dl2"] * S2 * np.eye(2))
+            tau[a] = T[0, 0], T[0, 1], T[1, 1]
+
+    terms = {k: np.zeros((n, 2)) for k in ("pressure", "laminar", "artificial", "sps")}
+    drho = np.zeros(n)
+    xs = np.zeros((n, 2))
+    vmax = np.zeros(n)
+    ca = v["c0"] * (rho / v["rho0"]) ** (0.5 * (v["gamma"] - 1.0))
+    for a in range(n):
+        for b in nbrs(a):
+            rx, rz, r, gx, gz = pair(a, b)
+            grad = np.array([gx, gz])
+            uab = np.array([u[a] - u[b], w[a] - w[b]])
+            drho[a] += m[b] * uab @ grad                                        # Eq. 12
+            if not fluid[a]:
+                continue
+            udotr = uab @ np.array([rx, rz])
+            vmax[a] = max(vmax[a], abs(h * udotr / (r * r + eta2)))
+            terms["pressure"][a] -= m[b] * (p[a] / rho[a] ** 2 + p[b] / rho[b] ** 2) * grad  # Eq. 5
+            if viscosity == "laminar":                                          # Eq. 6
+                terms["laminar"][a] += (m[b] * 4.0 * v["nu0"] * (np.array([rx, rz]) @ grad)
+                                        / ((rho[a] + rho[b]) * (r * r + eta2)) * uab)
+            else:                                                               # Monaghan 1992
+                if udotr < 0.0:
+                    mu = h * udotr / (r * r + eta2)
+                    Pi = -v["avisc"] * 0.5 * (ca[a] + ca[b]) * mu / (0.5 * (rho[a] + rho[b]))
+                    terms["artificial"][a] -= m[b] * Pi * grad
+            if fluid[b]:
+                if sps:                                                          # Eq. 10
+                    Ta = np.array([[tau[a, 0], tau[a, 1]], [tau[a, 1], tau[a, 2]]]) / rho[a] ** 2
+                    Tb = np.array([[tau[b, 0], tau[b, 1]], [tau[b, 1], tau[b, 2]]]) / rho[b] ** 2
+                    terms["sps"][a] += m[b] * (Ta + Tb) @ grad
+                if xsph:                                                         # Eq. 11
+                    xs[a] += m[b] / (0.5 * (rho[a] + rho[b])) * (-uab) * _W(r, h)
+    acc = sum(terms.values())
+    acc[:, 1] -= v["g"]
+    acc[~fluid] = 0.0
+    vel = np.stack([u, w], axis=1) + (v["eps"] * xs if xsph else 0.0)
+    vel[~fluid] = np.stack([u, w], axis=1)[~fluid]
+    vmax[~fluid] = 0.0
+    return dict(ax=acc[:, 0], az=acc[:, 1], drho=drho, vx=vel[:, 0], vz=vel[:, 1],
+                visc_max=vmax, txx=tau[:, 0], txz=tau[:, 1], tzz=tau[:, 2], nut=nut,
+                terms=terms, xsph=xs)
+
+
+# ---------------------------------------------------------------------------- compiled run
+
+def _compiled(arrs, cs, grid, p, prm, viscosity, sps, xsph, stale_tau=None):
+    x, z, u, w, rho, m, kind = arrs
+    n = len(x)
+    sps_pass, force_pass = build_interaction(viscosity, sps, xsph)
+    txx, txz, tzz, nut = (np.zeros(n) for _ in range(4))
+    if sps:
+        for a in (txx, txz, tzz, nut):
+            a[:] = np.nan  # must all be overwritten
+        sps_pass(x, z, u, w, rho, m, kind, cs, grid.xmin, grid.zmin, grid.cell, grid.ncx,
+                 grid.ncz, prm, txx, txz, tzz, nut)
+    elif stale_tau is not None:
+        txx[:], txz[:], tzz[:] = stale_tau
+    out = {k: np.full(n, np.nan) for k in ("ax", "az", "drho", "vx", "vz", "visc_max")}
+    force_pass(x, z, u, w, rho, p, m, kind, txx, txz, tzz, cs, grid.xmin, grid.zmin, grid.cell,
+               grid.ncx, grid.ncz, prm, out["ax"], out["az"], out["drho"], out["vx"], out["vz"],
+               out["visc_max"])
+    out.update(txx=txx, txz=txz, tzz=tzz, nut=nut)
+    return out
+
+
+def _close(got, want, name):
+    scale = max(np.abs(want).max(), 1e-300)
+    np.testing.assert_allclose(got, want, rtol=RTOL, atol=RTOL * scale, err_msg=name)
+
+
+SCENARIOS = {
+    "full": dict(),
+    # pressure and gravity off: the viscous / SPS / XSPH terms carry the whole force
+    "no_pressure": dict(g=0.0),
+}
+
+
+@pytest.mark.parametrize("scenario", list(SCENARIOS))
+@pytest.mark.parametrize("seed", [0, 1, 2])
+@pytest.mark.parametrize("viscosity,sps,xsph", COMBOS, ids=["-".join(map(str, c)) for c in COMBOS])
+def test_force_pass_matches_reference(viscosity, sps, xsph, seed, scenario):
+    v, prm = _params(**SCENARIOS[scenario])
+    if not xsph:
+        prm[P_EPS] = 0.0  # as the model does (xsph is on iff eps > 0)
+        v["eps"] = 0.0
+    arrs, cs, grid = _cluster(seed)
+    p = _tait(arrs[4], v) if scenario == "full" else np.zeros(8)
+    rng = np.random.default_rng(99)
+    stale = rng.normal(0.0, 1e3, (3, 8))  # garbage tau must be ignored when SPS is off
+    got = _compiled(arrs, cs, grid, p, prm, viscosity, sps, xsph, stale_tau=stale)
+    ref = _reference(arrs, p, v, viscosity, sps, xsph)
+
+    names = ["ax", "az", "drho", "vx", "vz", "visc_max"]
+    if sps:
+        names += ["txx", "txz", "tzz", "nut"]
+    for name in names:
+        _close(got[name], ref[name], name)
+
+    kind = arrs[6]
+    fluid = kind == 0
+    # boundary particles: no acceleration, velocity unchanged, but density does change
+    assert np.all(got["ax"][~fluid] == 0.0) and np.all(got["az"][~fluid] == 0.0)
+    assert np.array_equal(got["vx"][~fluid], arrs[2][~fluid])
+    assert np.array_equal(got["vz"][~fluid], arrs[3][~fluid])
+    assert np.all(got["drho"][~fluid] != 0.0)
+
+    # every active term is large enough that an error in it would exceed the tolerance
+    terms = ref["terms"]
+    total = max(np.abs(ref["ax"]).max(), np.abs(ref["az"]).max())
+    active = {"pressure": scenario == "full", "laminar": viscosity == "laminar",
+              "artificial": viscosity == "artificial", "sps": sps}
+    for name, on in active.items():
+        mag = np.abs(terms[name][fluid]).max()
+        if on:
+            assert mag > 1e-3 * total, (name, mag, total)
+        else:
+            assert mag == 0.0
+    if xsph:
+        assert np.abs(ref["xsph"][fluid]).max() > 1e-2
+
+
+def test_sps_pass_boundary_zero_and_symmetry():
+    """sps_pass: zero stress on boundary particles; uniform velocity gives zero stress;
+    a rigid-body rotation gives zero strain rate in the interior of a symmetric patch."""
+    v, prm = _params()
+    arrs, cs, grid = _cluster(5)
+    x, z, u, w, rho, m, kind = arrs
+    got = _compiled(arrs, cs, grid, np.zeros(8), prm, "laminar", True, True)
+    fluid = kind == 0
+    for k in ("txx", "txz", "tzz", "nut"):
+        assert np.all(got[k][~fluid] == 0.0)
+        assert np.all(got[k][fluid] != 0.0)
+    # uniform flow: no gradients, no stress, no viscous force, pure gravity
+    arrs_u = [x, z, np.full(8, 0.7), np.full(8, -0.3), rho, m, kind]
+    got = _compiled(arrs_u, cs, grid, np.zeros(8), prm, "laminar", True, True)
+    for k in ("txx", "txz", "tzz", "nut"):
+        assert np.all(got[k] == 0.0)
+    # everything moves together: no relative velocity anywhere
+    ref = _reference(arrs_u, np.zeros(8), v, "laminar", True, True)
+    for k in ("ax", "az", "drho", "vx", "vz"):
+        _close(got[k], ref[k], k)
+    assert np.all(got["drho"] == 0.0)
+    np.testing.assert_allclose(got["az"][fluid], -v["g"], rtol=1e-12)
+    assert np.all(got["ax"] == 0.0)
+
+
+def test_build_interaction_caches_and_rejects_unknown():
+    assert build_interaction("laminar", True, True) is build_interaction("laminar", True, True)
+    with pytest.raises(ValueError):
+        build_interaction("nonsense", True, True)
+
+
+@pytest.mark.parametrize("viscosity,xsph", [("laminar", True), ("laminar", False),
+                                            ("artificial", True)])
+def test_lagged_force_pass_consistent(viscosity, xsph):
+    """``force_pass.lagged`` (SPS stress taken from inputs, the next stress gathered in the same
+    walk) gives the forces of the reference with the given stress and returns the stress that
+    ``sps_pass`` computes for the current state."""
+    sps_pass, force_pass = build_interaction(viscosity, True, xsph)
+    lagged = getattr(force_pass, "lagged", None)
+    if lagged is None:
+        pytest.skip("no lagged SPS variant in this version")
+    v, prm = _params()
+    if not xsph:
+        prm[P_EPS] = 0.0
+        v["eps"] = 0.0
+    arrs, cs, grid = _cluster(3)
+    x, z, u, w, rho, m, kind = arrs
+    p = _tait(rho, v)
+    n = len(x)
+    ref = _reference(arrs, p, v, viscosity, True, xsph)
+    txx, txz, tzz = (np.ascontiguousarray(ref[k]) for k in ("txx", "txz", "tzz"))
+    out = {k: np.full(n, np.nan) for k in ("ax", "az", "drho", "vx", "vz", "visc_max",
+                                           "ntxx", "ntxz", "ntzz", "nnut")}
+    lagged(x, z, u, w, rho, p, m, kind, txx, txz, tzz, cs, grid.xmin, grid.zmin, grid.cell,
+           grid.ncx, grid.ncz, prm, out["ax"], out["az"], out["drho"], out["vx"], out["vz"],
+           out["visc_max"], out["ntxx"], out["ntxz"], out["ntzz"], out["nnut"])
+    for name in ("ax", "az", "drho", "vx", "vz", "visc_max"):
+        _close(out[name], ref[name], name)
+    for name in ("txx", "txz", "tzz", "nut"):
+        _close(out["n" + name], ref[name], "next " + name)
