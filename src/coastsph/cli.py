@@ -20,7 +20,7 @@ app = typer.Typer(add_completion=False, no_args_is_help=True,
 
 CASES = {"dambreak": "the paper's dam break: 1 m x 2 m column in a 4 m tank (Fig. 1-2)"}
 CLI_NAMES = {"spacing": "--dx", "end_time": "--end-time", "filter_every": "--filter-every",
-             "output_every": "--output-every"}
+             "output_every": "--output-every", "image_times": "--image-times"}
 
 
 def _fail(msg: str, code: int = 2) -> None:
@@ -64,6 +64,8 @@ def run(
     filter_every: Optional[int] = typer.Option(None, "--filter-every", help="filter every N steps"),
     fixed_dt: Optional[float] = typer.Option(None, "--fixed-dt", help="fixed time step (s); default adaptive"),
     output_every: Optional[float] = typer.Option(None, "--output-every", help="VTK/front interval (s)"),
+    image_times: Optional[str] = typer.Option(None, "--image-times",
+                                              help="comma-separated times of pressure PNGs (s)"),
     out: Path = typer.Option(Path("runs/dambreak"), "--out", "-o", help="output folder"),
     compare_mls: bool = typer.Option(False, "--compare-mls",
                                      help="run with and without MLS and draw them side by side"),
@@ -75,8 +77,17 @@ def run(
                "filter_every": filter_every}
     timep = {"dt_mode": "fixed" if fixed_dt is not None else None, "dt": fixed_dt}
     try:
+        times = None
+        if image_times is not None:
+            try:
+                times = [float(t) for t in image_times.split(",") if t.strip()]
+            except ValueError:
+                raise ConfigError(f"image_times (--image-times) = {image_times!r}: not a list of numbers")
         c = _case_from_options(case, end_time=end_time, spacing=dx, output_every=output_every,
-                               physics=physics, time=timep)
+                               image_times=times, physics=physics, time=timep)
+        if compare_mls and not [t for t in c.image_times if t <= c.end_time]:
+            raise ConfigError(f"image_times (--image-times) = {c.image_times}: --compare-mls needs "
+                              f"at least one time <= end_time = {c.end_time} s")
     except ConfigError as e:
         _fail(str(e))
     try:

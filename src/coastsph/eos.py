@@ -29,6 +29,18 @@ def pressures(rho, b, rho0, gamma, out):
         out[i] = tait_pressure(rho[i], b, rho0, gamma)
 
 
+@njit(parallel=True, cache=True)
+def pressures_and_reciprocals(rho, b, rho0, gamma, p, pr2, irho2):
+    """P (Pa), P/rho^2 and 1/rho^2 per particle, shared by every pair of the force loop."""
+    for i in prange(rho.shape[0]):
+        r = rho[i]
+        ir2 = 1.0 / (r * r)
+        pi = tait_pressure(r, b, rho0, gamma)
+        p[i] = pi
+        pr2[i] = pi * ir2
+        irho2[i] = ir2
+
+
 def hydrostatic_density(z: np.ndarray, surface: float, rho0: float, g: float, b: float,
                         gamma: float) -> np.ndarray:
     """rho = rho0 (1 + rho0 g (H - z)/B)^(1/gamma), Eq. 19; rho0 above the surface (kg/m^3)."""

@@ -52,7 +52,7 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
     use_sps = bool(sps)
     use_xsph = bool(xsph)
 
-    @njit(parallel=True, cache=True)
+    @njit(parallel=True, cache=True, error_model="numpy", fastmath=True)
     def sps_pass(x, z, u, w, rho, mass, kind, cell_start, xmin, zmin, cell, ncx, ncz, prm,
                  txx, txz, tzz, nut):
         n = x.shape[0]
@@ -103,9 +103,9 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
             nut[a] = nt
 
     def make_force_pass(lagged_sps):
-        @njit(parallel=True, cache=True)
-        def force_pass_impl(x, z, u, w, rho, p, mass, kind, txx, txz, tzz, cell_start, xmin, zmin,
-                            cell, ncx, ncz, prm, ax, az, drho, vx, vz, visc_max,
+        @njit(parallel=True, cache=True, error_model="numpy", fastmath=True)
+        def force_pass_impl(x, z, u, w, rho, p, pr2, irho2, mass, kind, txx, txz, tzz, cell_start,
+                            xmin, zmin, cell, ncx, ncz, prm, ax, az, drho, vx, vz, visc_max,
                             ntxx, ntxz, ntzz, nnut):
             n = x.shape[0]
             inv = 1.0 / cell
@@ -163,8 +163,8 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
                         ntzz[a] = 0.0
                         nnut[a] = 0.0
                     continue
-                ira2 = 1.0 / (rhoa * rhoa)
-                pa = p[a] * ira2
+                ira2 = irho2[a]
+                pa = pr2[a]
                 ca = c0 * (rhoa / rho0) ** cexp
                 sa_xx = txx[a] * ira2
                 sa_xz = txz[a] * ira2
@@ -193,23 +193,23 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
                         gz = fac * dz
                         mb = mass[b]
                         rhob = rho[b]
-                        irb2 = 1.0 / (rhob * rhob)
+                        irb2 = irho2[b]
+                        irs = 1.0 / (rhoa + rhob)
+                        ire = 1.0 / (r2 + eta2)
                         dux = ua - u[b]
                         duz = wa - w[b]
                         dr += continuity_pair(mb, dux, duz, gx, gz)
-                        udotr = dux * dx + duz * dz
-                        mu = abs(h * udotr / (r2 + eta2))
-                        if mu > vmax:
-                            vmax = mu
-                        s = pressure_pair(mb, pa, p[b] * irb2)
+                        mu = h * (dux * dx + duz * dz) * ire
+                        if abs(mu) > vmax:
+                            vmax = abs(mu)
+                        s = pressure_pair(mb, pa, pr2[b])
                         if not use_laminar:
                             cb = c0 * (rhob / rho0) ** cexp
-                            s += artificial_pair(mb, avisc, h, 0.5 * (ca + cb), rhoa, rhob, udotr,
-                                                 r2, eta2)
+                            s += artificial_pair(mb, avisc, 0.5 * (ca + cb), irs, mu)
                         fx += s * gx
                         fz += s * gz
                         if use_laminar:
-                            lv = laminar_pair(mb, nu0, rhoa, rhob, dx * gx + dz * gz, r2, eta2)
+                            lv = laminar_pair(mb, nu0, irs, fac * r2, ire)
                             fx += lv * dux
                             fz += lv * duz
                         if kind[b] == FLUID:
@@ -226,7 +226,7 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
                                     dwdx -= vb * duz * gx
                                     dwdz -= vb * duz * gz
                             if use_xsph:
-                                xs = xsph_pair(mb, rhoa, rhob, wendland_w(r, h, alpha))
+                                xs = xsph_pair(mb, irs, wendland_w(r, h, alpha))
                                 xu -= xs * dux
                                 xw -= xs * duz
                 drho[a] = dr
@@ -249,9 +249,11 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
     @njit(cache=True)
     def force_pass(x, z, u, w, rho, p, mass, kind, txx, txz, tzz, cell_start, xmin, zmin, cell,
                    ncx, ncz, prm, ax, az, drho, vx, vz, visc_max):
-        _fp(x, z, u, w, rho, p, mass, kind, txx, txz, tzz, cell_start, xmin, zmin, cell, ncx, ncz,
-            prm, ax, az, drho, vx, vz, visc_max, txx, txz, tzz, visc_max)
+        irho2 = 1.0 / (rho * rho)
+        _fp(x, z, u, w, rho, p, p * irho2, irho2, mass, kind, txx, txz, tzz, cell_start, xmin,
+            zmin, cell, ncx, ncz, prm, ax, az, drho, vx, vz, visc_max, txx, txz, tzz, visc_max)
 
+    force_pass.impl = _fp
     force_pass.lagged = force_pass_lagged
 
     _CACHE[key] = (sps_pass, force_pass)

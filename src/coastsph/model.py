@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit, prange
 
-from .eos import pressures, tait_b
+from .eos import pressures, pressures_and_reciprocals, tait_b
 from .filters import density_filter
 from .interaction import (N_PRM, P_ALPHA, P_AVISC, P_C0, P_CIDL2, P_CSDL2, P_EPS, P_ETA2, P_G,
                           P_GAMMA, P_H, P_NU0, P_RHO0, build_interaction, timestep_limits)
@@ -91,10 +91,12 @@ class Forces:
     txz: np.ndarray
     tzz: np.ndarray
     nut: np.ndarray
+    pr2: np.ndarray
+    irho2: np.ndarray
 
     @classmethod
     def zeros(cls, n: int) -> "Forces":
-        return cls(*(np.zeros(n) for _ in range(11)))
+        return cls(*(np.zeros(n) for _ in range(13)))
 
 
 @dataclass
@@ -194,13 +196,13 @@ class Model:
         F = self.F
         g = self.grid
         ph = self.physics
-        pressures(s.rho, self.B, ph.rho0, ph.gamma, F.p)
+        pressures_and_reciprocals(s.rho, self.B, ph.rho0, ph.gamma, F.p, F.pr2, F.irho2)
         if self._lagged:
             # SPS stress from the velocity gradient of the previous force evaluation, the new
             # gradient gathered in the same neighbour walk (one walk per evaluation)
             nt = self._tau_next
             self._force_pass.lagged(
-                s.x, s.z, s.u, s.w, s.rho, F.p, s.mass, s.kind, F.txx, F.txz, F.tzz,
+                s.x, s.z, s.u, s.w, s.rho, F.p, F.pr2, F.irho2, s.mass, s.kind, F.txx, F.txz, F.tzz,
                 self.cell_start, g.xmin, g.zmin, g.cell, g.ncx, g.ncz, self.prm,
                 F.ax, F.az, F.drho, F.vx, F.vz, F.visc_max, nt[0], nt[1], nt[2], nt[3])
             (F.txx, nt[0]), (F.txz, nt[1]), (F.tzz, nt[2]), (F.nut, nt[3]) = \
@@ -209,9 +211,10 @@ class Model:
         if ph.sps:
             self._sps_pass(s.x, s.z, s.u, s.w, s.rho, s.mass, s.kind, self.cell_start, g.xmin,
                            g.zmin, g.cell, g.ncx, g.ncz, self.prm, F.txx, F.txz, F.tzz, F.nut)
-        self._force_pass(s.x, s.z, s.u, s.w, s.rho, F.p, s.mass, s.kind, F.txx, F.txz, F.tzz,
-                         self.cell_start, g.xmin, g.zmin, g.cell, g.ncx, g.ncz, self.prm,
-                         F.ax, F.az, F.drho, F.vx, F.vz, F.visc_max)
+        self._force_pass.impl(s.x, s.z, s.u, s.w, s.rho, F.p, F.pr2, F.irho2, s.mass, s.kind,
+                              F.txx, F.txz, F.tzz, self.cell_start, g.xmin, g.zmin, g.cell, g.ncx,
+                              g.ncz, self.prm, F.ax, F.az, F.drho, F.vx, F.vz, F.visc_max,
+                              F.txx, F.txz, F.tzz, F.visc_max)
         return F
 
     def apply_density_filter(self):

@@ -43,7 +43,7 @@ class PhysicsParams(StrictModel):
     alpha_visc: float = _f(0.01, "-", "Monaghan artificial-viscosity coefficient alpha", ge=0)
     sps: bool = _f(True, "-", "sub-particle-scale (Smagorinsky) turbulence stress (Eq. 7-9)")
     sps_lagged: bool = _f(
-        False, "-", "form the SPS stress from the velocity gradient of the previous force "
+        True, "-", "form the SPS stress from the velocity gradient of the previous force "
         "evaluation (one neighbour walk per evaluation, as DualSPHysics) instead of a fresh pass")
     cs_smagorinsky: float = _f(0.12, "-", "Smagorinsky constant Cs (Eq. 7)", ge=0)
     ci_blinn: float = _f(0.00066, "-", "isotropic SPS coefficient C_I of Blinn et al. (Eq. 7)", ge=0)

@@ -48,10 +48,11 @@ def _best_delay(front, data):
 @pytest.fixture(scope="module")
 def fronts():
     out = {}
-    for filt in ("mls", "none"):
+    for key, phys in (("mls", {"density_filter": "mls"}), ("none", {"density_filter": "none"}),
+                      ("fresh_sps", {"density_filter": "mls", "sps_lagged": False})):
         case = DamBreakCase(spacing=0.04, end_time=0.7, output_every=0.01, image_times=[],
-                            physics={"density_filter": filt})
-        out[filt] = run_dambreak(case).front
+                            physics=phys)
+        out[key] = run_dambreak(case).front
     return out
 
 
@@ -71,3 +72,9 @@ def test_mls_does_not_change_the_front(fronts):
     a, b = fronts["mls"], fronts["none"]
     n = min(len(a), len(b))
     assert np.max(np.abs(a[:n, 1] - b[:n, 1])) < 0.05 * L + 1e-12
+
+
+def test_lagged_sps_gradient_matches_a_fresh_gradient_pass(fronts):
+    a, b = fronts["mls"], fronts["fresh_sps"]
+    n = min(len(a), len(b))
+    assert np.max(np.abs(a[:n, 1] - b[:n, 1])) < 0.02 * L

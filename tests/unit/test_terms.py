@@ -312,7 +312,8 @@ def test_lagged_force_pass_consistent(viscosity, xsph):
     txx, txz, tzz = (np.ascontiguousarray(ref[k]) for k in ("txx", "txz", "tzz"))
     out = {k: np.full(n, np.nan) for k in ("ax", "az", "drho", "vx", "vz", "visc_max",
                                            "ntxx", "ntxz", "ntzz", "nnut")}
-    lagged(x, z, u, w, rho, p, m, kind, txx, txz, tzz, cs, grid.xmin, grid.zmin, grid.cell,
+    irho2 = 1.0 / (rho * rho)
+    lagged(x, z, u, w, rho, p, p * irho2, irho2, m, kind, txx, txz, tzz, cs, grid.xmin, grid.zmin, grid.cell,
            grid.ncx, grid.ncz, prm, out["ax"], out["az"], out["drho"], out["vx"], out["vz"],
            out["visc_max"], out["ntxx"], out["ntxz"], out["ntzz"], out["nnut"])
     for name in ("ax", "az", "drho", "vx", "vz", "visc_max"):

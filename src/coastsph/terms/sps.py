@@ -11,6 +11,12 @@ and the stress divergence in symmetric form sum_b m_b (tau_a/rho_a^2 + tau_b/rho
 Dl is the initial particle spacing.  The stress acts between fluid particles only (boundary
 particles carry no SPS stress, as in DualSPHysics).  The 1/3 trace factor of the 3-D form is kept
 in 2-D, as DualSPHysics does.
+
+By default (``physics.sps_lagged = true``) the stress used in a force evaluation is formed from
+the velocity gradient gathered during the previous evaluation (half a time step earlier), so
+each evaluation walks its neighbours once, as DualSPHysics does; ``sps_lagged = false`` runs a
+separate gradient pass first.  tests/physics/test_dambreak.py checks both give the same surge
+front (within 0.02 L).
 """
 
 import math

@@ -13,15 +13,15 @@ from numba import njit
 
 
 @njit(inline="always", cache=True)
-def laminar_pair(mb, nu0, rho_a, rho_b, rdotgrad, r2, eta2):
-    """Scalar s with contribution s * u_ab (1/s)."""
-    return mb * 4.0 * nu0 * rdotgrad / ((rho_a + rho_b) * (r2 + eta2))
+def laminar_pair(mb, nu0, inv_rho_sum, rdotgrad, inv_r2eta):
+    """Scalar s with contribution s * u_ab (1/s); takes 1/(rho_a + rho_b) and 1/(r^2 + eta^2),
+    which the loop shares with other terms."""
+    return mb * 4.0 * nu0 * rdotgrad * inv_rho_sum * inv_r2eta
 
 
 @njit(inline="always", cache=True)
-def artificial_pair(mb, alpha, h, c_ab, rho_a, rho_b, udotr, r2, eta2):
-    """Scalar s with contribution s * grad_a W_ab."""
-    if udotr >= 0.0:
+def artificial_pair(mb, alpha, c_ab, inv_rho_sum, mu):
+    """Scalar s with contribution s * grad_a W_ab; mu = h u_ab.r_ab / (r^2 + eta^2) (m/s)."""
+    if mu >= 0.0:
         return 0.0
-    mu = h * udotr / (r2 + eta2)
-    return mb * alpha * c_ab * mu / (0.5 * (rho_a + rho_b))
+    return 2.0 * mb * alpha * c_ab * mu * inv_rho_sum

@@ -5,6 +5,6 @@ from numba import njit
 
 
 @njit(inline="always", cache=True)
-def xsph_pair(mb, rho_a, rho_b, wab):
-    """Scalar s with contribution eps * s * (u_b - u_a) (1/1)."""
-    return mb * wab / (0.5 * (rho_a + rho_b))
+def xsph_pair(mb, inv_rho_sum, wab):
+    """Scalar s with contribution eps * s * (u_b - u_a); takes 1/(rho_a + rho_b)."""
+    return 2.0 * mb * wab * inv_rho_sum

@@ -1,0 +1,99 @@
+"""Throughput benchmark: the dam break with the full paper physics.
+
+SPS on, XSPH on, MLS every 30 steps, laminar viscosity, predictor-corrector (two force
+evaluations per step; a "step" here is the whole time step).  For each requested particle count
+the script builds the dam break at the matching spacing, warms up (compilation excluded), runs
+``--steps`` steps, and prints particles, steps, wall seconds, particle-steps per second and peak
+memory per particle (resident-set growth over the interpreter's baseline, divided by N).
+
+    python benchmarks/throughput.py                       # about 10k, 40k, 160k particles
+    python benchmarks/throughput.py --particles 40000 --threads 2 --steps 200 --repeat 5 --json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import resource
+import statistics
+import sys
+import time
+
+
+def _rss_bytes() -> int:
+    with open("/proc/self/statm") as fh:
+        return int(fh.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+
+
+def spacing_for(n_target: int, case) -> float:
+    """Spacing giving about n_target particles (fluid plus walls) for the dam-break geometry."""
+    from coastsph.cases.dambreak import build_particles
+    dx = math.sqrt(case.column_width * case.column_height / n_target)
+    for _ in range(6):
+        c = case.model_copy(update={"spacing": dx})
+        n = len(build_particles(c, 1.0))
+        dx *= math.sqrt(n / n_target)
+    return dx
+
+
+def run_one(n_target: int, steps: int, warmup: int, lagged: bool) -> dict:
+    from coastsph import DamBreakCase
+    from coastsph.cases.dambreak import build_model
+    base = DamBreakCase(physics={"sps": True, "xsph_eps": 0.5, "density_filter": "mls",
+                                 "filter_every": 30, "sps_lagged": lagged})
+    dx = spacing_for(n_target, base)
+    rss0 = _rss_bytes()
+    model = build_model(base.model_copy(update={"spacing": dx}))
+    for _ in range(warmup):
+        model.step(model.stable_dt())
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        model.step(model.stable_dt())
+    wall = time.perf_counter() - t0
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+    n = model.n
+    return {"particles": n, "spacing_m": dx, "steps": steps, "wall_s": wall,
+            "particle_steps_per_s": n * steps / wall,
+            "bytes_per_particle": (max(peak, _rss_bytes()) - rss0) / n,
+            "threads": int(os.environ.get("NUMBA_NUM_THREADS", "0")) or os.cpu_count(),
+            "sps_lagged": lagged}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--particles", type=int, nargs="*", default=[10_000, 40_000, 160_000])
+    ap.add_argument("--threads", type=int, default=None, help="Numba threads (default: all)")
+    ap.add_argument("--steps", type=int, default=200)
+    ap.add_argument("--warmup", type=int, default=20)
+    ap.add_argument("--repeat", type=int, default=1, help="runs per size; the median is printed")
+    ap.add_argument("--lagged-sps", action="store_true",
+                    help="SPS stress from the previous evaluation's gradient (one walk per evaluation)")
+    ap.add_argument("--json", action="store_true", help="one JSON object per run on stdout")
+    a = ap.parse_args(argv)
+    if a.threads:
+        # must be set before numba starts its thread pool
+        os.environ["NUMBA_NUM_THREADS"] = str(a.threads)
+    import numba
+    if a.threads:
+        numba.set_num_threads(a.threads)
+    if not a.json:
+        print(f"{'particles':>10} {'steps':>6} {'wall s':>8} {'Mpart-steps/s':>14} {'B/particle':>11}")
+    for n in a.particles:
+        runs = [run_one(n, a.steps, a.warmup, a.lagged_sps) for _ in range(a.repeat)]
+        for r in runs:
+            r["threads"] = numba.get_num_threads()
+        if a.json:
+            for r in runs:
+                print(json.dumps(r))
+            continue
+        med = statistics.median(r["particle_steps_per_s"] for r in runs)
+        r = runs[0]
+        print(f"{r['particles']:>10d} {r['steps']:>6d} {statistics.median(x['wall_s'] for x in runs):>8.2f} "
+              f"{med / 1e6:>14.3f} {r['bytes_per_particle']:>11.0f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
