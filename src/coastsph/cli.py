@@ -56,6 +56,13 @@ def cases() -> None:
 
 
 @app.command()
+def params() -> None:
+    """Print every parameter with its default, unit and meaning (Markdown)."""
+    from .params import parameter_table
+    typer.echo(parameter_table())
+
+
+@app.command()
 def run(
     case: str = typer.Argument(..., help="built-in case name (see 'coastsph cases')"),
     end_time: Optional[float] = typer.Option(None, "--end-time", help="simulated end time (s)"),

@@ -143,6 +143,7 @@ class Model:
         self._alloc()
         self.dt_limits = (math.inf, math.inf, math.inf)
         self.filter_applications = 0
+        self.removed = 0
         self._apply_motions(self.particles, self.time)
 
     # ------------------------------------------------------------------ helpers
@@ -262,6 +263,21 @@ class Model:
         if not math.isfinite(min(dtf, dtcv)):
             dtcv = self.h / self.c0
         return min(tp.cfl * min(dtf, dtcv), 0.125 * dtv)
+
+    def remove_particles(self, mask: np.ndarray) -> int:
+        """Remove the particles where ``mask`` is true (fluid that left the domain); returns the
+        count.  Work arrays are reallocated; the lagged SPS stress of the survivors is kept."""
+        keep = ~mask
+        k = int(mask.sum())
+        if k == 0:
+            return 0
+        tau = [a[keep].copy() for a in (self.F.txx, self.F.txz, self.F.tzz, self.F.nut)]
+        self.particles = Particles(**{n: np.ascontiguousarray(a[keep])
+                                      for n, a in self.particles.arrays().items()})
+        self._alloc()
+        self.F.txx, self.F.txz, self.F.tzz, self.F.nut = tau
+        self.removed += k
+        return k
 
     # ------------------------------------------------------------------ diagnostics
     def fluid_mass(self) -> float:

@@ -100,3 +100,19 @@ class DamBreakCase(StrictModel):
 def sound_speed(phys: PhysicsParams, depth: float) -> float:
     """c0 = k sqrt(g h0) (m/s); with k = 16, B = c0^2 rho0 / gamma = 256 g h0 rho0 / gamma."""
     return phys.sound_speed_factor * math.sqrt(max(phys.gravity, 1e-12) * depth)
+
+
+def parameter_table() -> str:
+    """Markdown table of every case parameter: key, default, unit, meaning (for docs and CLI)."""
+    def rows(model, prefix):
+        out = []
+        for name, f in model.model_fields.items():
+            if name in ("physics", "time", "name"):
+                continue
+            unit = (f.json_schema_extra or {}).get("unit", "")
+            d = f.default if f.default_factory is None else f.default_factory()
+            out.append(f"| `{prefix}{name}` | {d} | {unit} | {f.description} |")
+        return out
+    lines = ["| key | default | unit | meaning |", "|---|---|---|---|"]
+    lines += rows(DamBreakCase, "") + rows(PhysicsParams, "physics.") + rows(TimeParams, "time.")
+    return "\n".join(lines)

@@ -93,6 +93,7 @@ def _write_logs(sim: Simulation, out: Path, wall: float) -> None:
         "dt_max_s": float(dts.max()) if dts.size else math.nan,
         "particle_steps_per_s": m.n * m.iteration / wall if wall > 0 else math.nan,
         "density_filter_applications": m.filter_applications,
+        "removed_particles": m.removed,
         "stop_reason": sim.stop_reason,
     }
     (out / "summary.json").write_text(json.dumps(summary, indent=2))

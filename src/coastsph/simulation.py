@@ -64,8 +64,9 @@ class Simulation:
     stop_iteration: int | None = None
     wall_time_limit: float = math.inf
     dt: float | None = None
-    check_every: int = 10
+    check_every: int = 1
     density_band: tuple[float, float] = (0.5, 2.0)
+    escape_speed_factor: float = 1.0
     callbacks: list[Callback] = field(default_factory=list)
     progress: bool = False
     dt_history: list[float] = field(default_factory=list)
@@ -92,13 +93,26 @@ class Simulation:
 
     # ------------------------------------------------------------------
     def check(self) -> None:
-        """Raise :class:`BlowUpError` naming the step, time and particle if the state is bad."""
+        """Raise :class:`BlowUpError` naming the step, time and particle if the state is bad.
+
+        Fluid particles that left the domain box at a finite, physically possible speed (below
+        ``escape_speed_factor`` times the speed of sound) are removed and counted in
+        ``model.removed`` (overtopping out of the flume, splashes over the walls), as
+        DualSPHysics does; anything else outside the box is a blow-up."""
         m = self.model
         p = m.particles
         d = m.domain
         rho0 = m.physics.rho0
-        i, code = _first_bad(p.x, p.z, p.u, p.w, p.rho, p.kind, self.density_band[0] * rho0,
-                             self.density_band[1] * rho0, d.xmin, d.xmax, d.zmin, d.zmax)
+        args = (self.density_band[0] * rho0, self.density_band[1] * rho0, d.xmin, d.xmax, d.zmin, d.zmax)
+        i, code = _first_bad(p.x, p.z, p.u, p.w, p.rho, p.kind, *args)
+        if code == 3:
+            out = ((p.x < d.xmin) | (p.x > d.xmax) | (p.z < d.zmin) | (p.z > d.zmax))
+            speed = np.sqrt(p.u ** 2 + p.w ** 2)
+            legit = out & (p.kind == FLUID) & (speed < self.escape_speed_factor * m.c0)
+            if np.array_equal(out, legit):
+                m.remove_particles(legit)
+                p = m.particles
+                i, code = _first_bad(p.x, p.z, p.u, p.w, p.rho, p.kind, *args)
         if code == 0:
             return
         what = {1: "non-finite value", 2: "density outside the allowed band",

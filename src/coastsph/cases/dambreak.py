@@ -35,7 +35,7 @@ def build_model(case: DamBreakCase) -> Model:
     B = tait_b(c0, ph.rho0, ph.gamma)
     p = build_particles(case, B)
     margin = (ph.boundary_layers + 2) * case.spacing
-    dom = Domain(-margin, case.tank_length + margin, -margin, case.tank_height + 4 * margin)
+    dom = Domain(-margin, case.tank_length + margin, -margin, 2.0 * case.tank_height)
     return Model(p, ph, case.spacing, case.column_height, dom, time_params=case.time)
 
 
