@@ -4,7 +4,8 @@ SPS on, XSPH on, MLS every 30 steps, laminar viscosity, predictor-corrector (two
 evaluations per step; a "step" here is the whole time step).  For each requested particle count
 the script builds the dam break at the matching spacing, warms up (compilation excluded), runs
 ``--steps`` steps, and prints particles, steps, wall seconds, particle-steps per second and peak
-memory per particle (resident-set growth over the interpreter's baseline, divided by N).
+memory per particle (bytes held in the model's arrays divided by N; the resident-set growth
+is in the JSON too).
 
     python benchmarks/throughput.py                       # about 10k, 40k, 160k particles
     python benchmarks/throughput.py --particles 40000 --threads 2 --steps 200 --repeat 5 --json
@@ -16,7 +17,6 @@ import argparse
 import json
 import math
 import os
-import resource
 import statistics
 import sys
 import time
@@ -25,6 +25,16 @@ import time
 def _rss_bytes() -> int:
     with open("/proc/self/statm") as fh:
         return int(fh.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+
+
+def model_bytes(model) -> int:
+    """Bytes held in the model's arrays: two particle states, force/work arrays, cell lists."""
+    import numpy as np
+    total = 0
+    for obj in (model.particles, model.half, model.F):
+        total += sum(v.nbytes for v in vars(obj).values() if isinstance(v, np.ndarray))
+    total += sum(a.nbytes for a in model._tau_next) + model._rho_tmp.nbytes + model.cell_start.nbytes
+    return total
 
 
 def spacing_for(n_target: int, case) -> float:
@@ -52,11 +62,12 @@ def run_one(n_target: int, steps: int, warmup: int, lagged: bool) -> dict:
     for _ in range(steps):
         model.step(model.stable_dt())
     wall = time.perf_counter() - t0
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
     n = model.n
+    arrays = model_bytes(model)
     return {"particles": n, "spacing_m": dx, "steps": steps, "wall_s": wall,
             "particle_steps_per_s": n * steps / wall,
-            "bytes_per_particle": (max(peak, _rss_bytes()) - rss0) / n,
+            "bytes_per_particle": arrays / n,
+            "rss_growth_bytes_per_particle": (_rss_bytes() - rss0) / n,
             "threads": int(os.environ.get("NUMBA_NUM_THREADS", "0")) or os.cpu_count(),
             "sps_lagged": lagged}
 
@@ -68,8 +79,8 @@ def main(argv=None) -> int:
     ap.add_argument("--steps", type=int, default=200)
     ap.add_argument("--warmup", type=int, default=20)
     ap.add_argument("--repeat", type=int, default=1, help="runs per size; the median is printed")
-    ap.add_argument("--lagged-sps", action="store_true",
-                    help="SPS stress from the previous evaluation's gradient (one walk per evaluation)")
+    ap.add_argument("--fresh-sps", action="store_true",
+                    help="separate SPS gradient pass (default: the lagged gradient, one walk per evaluation)")
     ap.add_argument("--json", action="store_true", help="one JSON object per run on stdout")
     a = ap.parse_args(argv)
     if a.threads:
@@ -81,7 +92,7 @@ def main(argv=None) -> int:
     if not a.json:
         print(f"{'particles':>10} {'steps':>6} {'wall s':>8} {'Mpart-steps/s':>14} {'B/particle':>11}")
     for n in a.particles:
-        runs = [run_one(n, a.steps, a.warmup, a.lagged_sps) for _ in range(a.repeat)]
+        runs = [run_one(n, a.steps, a.warmup, not a.fresh_sps) for _ in range(a.repeat)]
         for r in runs:
             r["threads"] = numba.get_num_threads()
         if a.json:

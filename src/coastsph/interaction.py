@@ -23,7 +23,7 @@ import numpy as np
 from numba import njit, prange
 
 from .kernels import wendland_fac, wendland_w
-from .neighbours import cell_of
+from .neighbours import stencil
 from .terms.continuity import continuity_pair
 from .terms.pressure import pressure_pair
 from .terms.sps import sps_stress
@@ -77,11 +77,10 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
             dudz = 0.0
             dwdx = 0.0
             dwdz = 0.0
-            cxa, cza = cell_of(xa, za, xmin, zmin, inv, ncx, ncz)
-            for cz in range(max(cza - 1, 0), min(cza + 2, ncz)):
+            cz0, cz1, cx0, cx1 = stencil(xa, za, xmin, zmin, inv, ncx, ncz)
+            for cz in range(cz0, cz1):
                 row = cz * ncx
-                for b in range(cell_start[row + max(cxa - 1, 0)],
-                               cell_start[row + min(cxa + 1, ncx - 1) + 1]):
+                for b in range(cell_start[row + cx0], cell_start[row + cx1]):
                     dx = xa - x[b]
                     dz = za - z[b]
                     r2 = dx * dx + dz * dz
@@ -129,11 +128,7 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
                 ua = u[a]
                 wa = w[a]
                 rhoa = rho[a]
-                cxa, cza = cell_of(xa, za, xmin, zmin, inv, ncx, ncz)
-                cz0 = max(cza - 1, 0)
-                cz1 = min(cza + 2, ncz)
-                cx0 = max(cxa - 1, 0)
-                cx1 = min(cxa + 1, ncx - 1) + 1
+                cz0, cz1, cx0, cx1 = stencil(xa, za, xmin, zmin, inv, ncx, ncz)
                 dr = 0.0
                 if kind[a] != FLUID:
                     # dynamic boundary particle: density from Eq. 12 only; fixed-fixed pairs

@@ -52,6 +52,14 @@ def cell_of(x, z, xmin, zmin, inv_cell, ncx, ncz):
     return cx, cz
 
 
+@njit(inline="always", cache=True)
+def stencil(x, z, xmin, zmin, inv_cell, ncx, ncz):
+    """The 3 x 3 cells around (x, z): rows cz0 .. cz1-1, and in each row the cells cx0 .. cx1-1,
+    whose particles are the contiguous range cell_start[row + cx0] .. cell_start[row + cx1]."""
+    cx, cz = cell_of(x, z, xmin, zmin, inv_cell, ncx, ncz)
+    return max(cz - 1, 0), min(cz + 2, ncz), max(cx - 1, 0), min(cx + 1, ncx - 1) + 1
+
+
 @njit(parallel=True, cache=True)
 def cell_ids(x, z, xmin, zmin, cell, ncx, ncz):
     inv = 1.0 / cell
@@ -95,11 +103,11 @@ def count_neighbours(x, z, cell_start, xmin, zmin, cell, ncx, ncz, radius):
     r2max = radius * radius
     out = np.zeros(n, dtype=np.int64)
     for a in prange(n):
-        cxa, cza = cell_of(x[a], z[a], xmin, zmin, inv, ncx, ncz)
+        cz0, cz1, cx0, cx1 = stencil(x[a], z[a], xmin, zmin, inv, ncx, ncz)
         k = 0
-        for cz in range(max(cza - 1, 0), min(cza + 2, ncz)):
+        for cz in range(cz0, cz1):
             row = cz * ncx
-            for b in range(cell_start[row + max(cxa - 1, 0)], cell_start[row + min(cxa + 1, ncx - 1) + 1]):
+            for b in range(cell_start[row + cx0], cell_start[row + cx1]):
                 dx = x[a] - x[b]
                 dz = z[a] - z[b]
                 if b != a and dx * dx + dz * dz < r2max:
@@ -120,11 +128,11 @@ def neighbour_lists(x, z, cell_start, xmin, zmin, cell, ncx, ncz, radius):
     inv = 1.0 / cell
     r2max = radius * radius
     for a in range(n):
-        cxa, cza = cell_of(x[a], z[a], xmin, zmin, inv, ncx, ncz)
+        cz0, cz1, cx0, cx1 = stencil(x[a], z[a], xmin, zmin, inv, ncx, ncz)
         k = offsets[a]
-        for cz in range(max(cza - 1, 0), min(cza + 2, ncz)):
+        for cz in range(cz0, cz1):
             row = cz * ncx
-            for b in range(cell_start[row + max(cxa - 1, 0)], cell_start[row + min(cxa + 1, ncx - 1) + 1]):
+            for b in range(cell_start[row + cx0], cell_start[row + cx1]):
                 dx = x[a] - x[b]
                 dz = z[a] - z[b]
                 if b != a and dx * dx + dz * dz < r2max:
