@@ -79,7 +79,7 @@ def run(
     progress: bool = typer.Option(True, "--progress/--no-progress", help="show a progress bar"),
 ) -> None:
     """Run a case and write VTK (ParaView), pressure PNGs, the surge front CSV and a summary."""
-    from .runner import comparison_figure, run_dambreak
+    from .runner import comparison_figure, hydrostatic_scale, run_dambreak
     physics = {"density_filter": None if mls is None else ("mls" if mls else "none"),
                "filter_every": filter_every}
     timep = {"dt_mode": "fixed" if fixed_dt is not None else None, "dt": fixed_dt}
@@ -105,7 +105,7 @@ def run(
                 sub = out / ("no_filter" if filt == "none" else "mls")
                 typer.echo(f"running {lab} -> {sub}")
                 results[lab] = run_dambreak(cc, sub, progress=progress)
-            path = comparison_figure(results, out / "mls_comparison.png")
+            path = comparison_figure(results, out / "mls_comparison.png", vmax=hydrostatic_scale(c))
             typer.echo(f"wrote {path}")
         else:
             res = run_dambreak(c, out, progress=progress)

@@ -15,7 +15,7 @@ from .cases.dambreak import build_model, surge_front
 from .params import DamBreakCase
 from .schedules import SpecifiedTimes, TimeInterval
 from .simulation import Simulation
-from .writers import PressureImageWriter, SeriesCSVWriter, VTKWriter
+from .writers import PressureImageWriter, SeriesCSVWriter, VTKWriter, marker_size
 
 
 @dataclass
@@ -42,6 +42,11 @@ def prepare_folder(out: Path) -> Path:
     return out
 
 
+def hydrostatic_scale(case: DamBreakCase) -> float:
+    """Colour-scale top for pressure pictures: rho0 g H of the initial column (Pa)."""
+    return case.physics.rho0 * case.physics.gravity * case.column_height
+
+
 def run_dambreak(case: DamBreakCase, out: Path | None = None, progress: bool = False,
                  vtk: bool = True) -> RunResult:
     """Run the dam break; with ``out`` write VTK series, pressure PNGs, front CSV, dt log, summary."""
@@ -65,8 +70,8 @@ def run_dambreak(case: DamBreakCase, out: Path | None = None, progress: bool = F
         sim.add_callback(front, TimeInterval(case.output_every), "front.csv")
         if vtk:
             sim.add_callback(VTKWriter(out / "vtk"), TimeInterval(case.output_every), "vtk")
-        sim.add_callback(PressureImageWriter(out / "images"), SpecifiedTimes(list(image_times)),
-                         "images")
+        sim.add_callback(PressureImageWriter(out / "images", vmax=hydrostatic_scale(case)),
+                         SpecifiedTimes(list(image_times)), "images")
         (out / "case.json").write_text(case.model_dump_json(indent=2))
     else:
         front.flush = lambda: None  # keep samples in memory only
@@ -110,15 +115,24 @@ def comparison_figure(results: dict, path: Path, vmax: float | None = None) -> P
         raise ValueError("no common snapshot times to compare")
     fig, axes = plt.subplots(len(times), len(labels), figsize=(5.5 * len(labels), 2.9 * len(times)),
                              squeeze=False, dpi=100)
-    allp = np.concatenate([r.snapshots[t][2][r.snapshots[t][3] == 0] for r in results.values() for t in times])
-    vmax = vmax or float(np.percentile(allp, 99))
+    if vmax is None:
+        allp = np.concatenate([r.snapshots[t][2][r.snapshots[t][3] == 0]
+                               for r in results.values() for t in times])
+        vmax = float(np.percentile(allp, 99))
+    # one frame for every panel: the walls' extent (the tank), so panels compare directly
+    x0, z0, _, k0 = next(iter(results.values())).snapshots[times[0]]
+    xlim = (x0[k0 != 0].min(), x0[k0 != 0].max())
+    zlim = (z0[k0 != 0].min(), z0[k0 != 0].max())
     for j, lab in enumerate(labels):
         for i, t in enumerate(times):
             x, z, p, k = results[lab].snapshots[t]
             ax = axes[i, j]
             fl = k == 0
-            ax.scatter(x[~fl], z[~fl], s=0.6, c="0.55", marker="s", linewidths=0)
-            sc = ax.scatter(x[fl], z[fl], s=0.8, c=p[fl], cmap="jet", vmin=0, vmax=vmax, linewidths=0)
+            ax.set_xlim(*xlim)
+            s = marker_size(ax, results[lab].simulation.model.spacing, xlim[1] - xlim[0], zlim[1] - zlim[0])
+            ax.scatter(x[~fl], z[~fl], s=s, c="0.55", marker="s", linewidths=0)
+            sc = ax.scatter(x[fl], z[fl], s=s, c=p[fl], cmap="jet", vmin=0, vmax=vmax, linewidths=0)
+            ax.set_ylim(*zlim)
             ax.set_aspect("equal")
             ax.set_title(f"{lab}, t = {t:.2f} s", fontsize=9)
             ax.tick_params(labelsize=7)

@@ -5,10 +5,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..eos import hydrostatic_density
+from ..eos import hydrostatic_density, tait_b
 from ..geometry import fluid_block, tank
 from ..model import Domain, Model
-from ..params import DamBreakCase
+from ..params import DamBreakCase, sound_speed
 from ..particles import FLUID, Particles
 
 
@@ -18,18 +18,15 @@ def build_particles(case: DamBreakCase, B: float) -> Particles:
     fluid = fluid_block(0.0, case.column_width, 0.0, case.column_height, dx)
     walls = tank(case.tank_length, case.tank_height, dx, ph.boundary_layers)
     p = fluid.concat(walls)
-    p.rho[:] = hydrostatic_density(p.z, case.column_height, ph.rho0, ph.gravity, B, ph.gamma)
-    # walls above the water and beside the column: hydrostatic only where they face water
-    p.rho[(p.kind != FLUID) & (p.x > case.column_width + dx)] = ph.rho0
-    p.rho[(p.kind != FLUID) & (p.x > case.column_width + dx)] = hydrostatic_density(
-        p.z[(p.kind != FLUID) & (p.x > case.column_width + dx)], 0.0, ph.rho0, ph.gravity, B, ph.gamma)
+    # Eq. 19 under the water column; walls of the dry part of the tank carry no water
+    dry = (p.kind != FLUID) & (p.x > case.column_width + dx)
+    surface = np.where(dry, 0.0, case.column_height)
+    p.rho[:] = hydrostatic_density(p.z, surface, ph.rho0, ph.gravity, B, ph.gamma)
     p.mass[:] = ph.rho0 * dx * dx
     return p
 
 
 def build_model(case: DamBreakCase) -> Model:
-    from ..eos import tait_b
-    from ..params import sound_speed
     ph = case.physics
     c0 = sound_speed(ph, case.column_height)
     B = tait_b(c0, ph.rho0, ph.gamma)
