@@ -160,7 +160,7 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
                     continue
                 ira2 = irho2[a]
                 pa = pr2[a]
-                ca = c0 * (rhoa / rho0) ** cexp
+                ca = 0.0 if use_laminar else c0 * (rhoa / rho0) ** cexp
                 sa_xx = txx[a] * ira2
                 sa_xz = txz[a] * ira2
                 sa_zz = tzz[a] * ira2
