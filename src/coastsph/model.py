@@ -267,13 +267,12 @@ class Model:
     def remove_particles(self, mask: np.ndarray) -> int:
         """Remove the particles where ``mask`` is true (fluid that left the domain); returns the
         count.  Work arrays are reallocated; the lagged SPS stress of the survivors is kept."""
-        keep = ~mask
-        k = int(mask.sum())
+        keep = np.nonzero(~mask)[0]
+        k = len(self.particles) - keep.size
         if k == 0:
             return 0
-        tau = [a[keep].copy() for a in (self.F.txx, self.F.txz, self.F.tzz, self.F.nut)]
-        self.particles = Particles(**{n: np.ascontiguousarray(a[keep])
-                                      for n, a in self.particles.arrays().items()})
+        tau = [a[keep] for a in (self.F.txx, self.F.txz, self.F.tzz, self.F.nut)]
+        self.particles.permute(keep)
         self._alloc()
         self.F.txx, self.F.txz, self.F.tzz, self.F.nut = tau
         self.removed += k

@@ -15,7 +15,7 @@ from .cases.dambreak import build_model, surge_front
 from .params import DamBreakCase
 from .schedules import SpecifiedTimes, TimeInterval
 from .simulation import Simulation
-from .writers import PressureImageWriter, SeriesCSVWriter, VTKWriter, marker_size
+from .writers import PressureImageWriter, SeriesCSVWriter, VTKWriter, scatter_particles
 
 
 @dataclass
@@ -33,9 +33,6 @@ def prepare_folder(out: Path) -> Path:
         from .errors import ConfigError
         raise ConfigError(f"output folder = {str(out)!r}: exists and is not a folder")
     out.mkdir(parents=True, exist_ok=True)
-    for pat in ("particles_*.vtu", "particles.pvd", "pressure_t*.png"):
-        for f in out.glob(pat):
-            f.unlink()
     for sub in ("vtk", "images"):
         if (out / sub).is_dir():
             shutil.rmtree(out / sub)
@@ -53,7 +50,8 @@ def run_dambreak(case: DamBreakCase, out: Path | None = None, progress: bool = F
     model = build_model(case)
     dt = case.time.dt if case.time.dt_mode == "fixed" else None
     sim = Simulation(model, stop_time=case.end_time, dt=dt, progress=progress)
-    front = SeriesCSVWriter(Path(out or ".") / "front.csv", {"front": surge_front}, {"front": "m"})
+    front = SeriesCSVWriter(None if out is None else Path(out) / "front.csv",
+                            {"front": surge_front}, {"front": "m"})
     snapshots: dict = {}
 
     def grab(s):
@@ -63,19 +61,16 @@ def run_dambreak(case: DamBreakCase, out: Path | None = None, progress: bool = F
 
     image_times = [t for t in case.image_times if t <= case.end_time + 1e-12]
     sim.add_callback(grab, SpecifiedTimes(list(image_times)), "snapshots")
+    sim.add_callback(front, TimeInterval(case.output_every), "front")
     if out is not None:
         out = prepare_folder(out)
         (out / "vtk").mkdir()
         (out / "images").mkdir()
-        sim.add_callback(front, TimeInterval(case.output_every), "front.csv")
         if vtk:
             sim.add_callback(VTKWriter(out / "vtk"), TimeInterval(case.output_every), "vtk")
         sim.add_callback(PressureImageWriter(out / "images", vmax=hydrostatic_scale(case)),
                          SpecifiedTimes(list(image_times)), "images")
         (out / "case.json").write_text(case.model_dump_json(indent=2))
-    else:
-        front.flush = lambda: None  # keep samples in memory only
-        sim.add_callback(front, TimeInterval(case.output_every), "front")
     t0 = time.perf_counter()
     try:
         sim.run()
@@ -127,12 +122,10 @@ def comparison_figure(results: dict, path: Path, vmax: float | None = None) -> P
         for i, t in enumerate(times):
             x, z, p, k = results[lab].snapshots[t]
             ax = axes[i, j]
-            fl = k == 0
             ax.set_xlim(*xlim)
-            s = marker_size(ax, results[lab].simulation.model.spacing, xlim[1] - xlim[0], zlim[1] - zlim[0])
-            ax.scatter(x[~fl], z[~fl], s=s, c="0.55", marker="s", linewidths=0)
-            sc = ax.scatter(x[fl], z[fl], s=s, c=p[fl], cmap="jet", vmin=0, vmax=vmax, linewidths=0)
             ax.set_ylim(*zlim)
+            sc = scatter_particles(ax, x, z, p, k, results[lab].simulation.model.spacing, vmax,
+                                   xlim[1] - xlim[0], zlim[1] - zlim[0])
             ax.set_aspect("equal")
             ax.set_title(f"{lab}, t = {t:.2f} s", fontsize=9)
             ax.tick_params(labelsize=7)

@@ -75,17 +75,25 @@ def marker_size(ax, spacing: float, xrange: float, zrange: float) -> float:
     return max(0.05, (0.9 * spacing * scale) ** 2)
 
 
-def plot_particles(ax, model, vmax: float | None = None, title: str | None = None,
-                   field_name: str = "pressure"):
-    """Scatter of particles coloured by pressure (Pa); walls in grey.  Returns the mappable."""
+def scatter_particles(ax, x, z, pres, kind, spacing: float, vmax: float, xrange: float,
+                      zrange: float):
+    """Walls in grey, fluid coloured by pressure (Pa) on [0, vmax]; markers sized so that a
+    particle covers about one spacing of an axes spanning xrange x zrange.  Returns the mappable."""
+    fl = kind == FLUID
+    size = marker_size(ax, spacing, xrange, zrange)
+    ax.scatter(x[~fl], z[~fl], s=size, c="0.55", marker="s", linewidths=0)
+    return ax.scatter(x[fl], z[fl], s=size, c=pres[fl], cmap="jet", vmin=0.0, vmax=vmax,
+                      linewidths=0)
+
+
+def plot_particles(ax, model, vmax: float | None = None, title: str | None = None):
+    """Scatter of the model's particles coloured by pressure (Pa); walls in grey."""
     p = model.particles
     fl = p.kind == FLUID
     pres = model.pressure()
-    size = marker_size(ax, model.spacing, float(np.ptp(p.x)), float(np.ptp(p.z)))
-    ax.scatter(p.x[~fl], p.z[~fl], s=size, c="0.55", marker="s", linewidths=0)
     vmax = vmax if vmax is not None else max(float(np.percentile(pres[fl], 99)) if fl.any() else 1.0, 1.0)
-    sc = ax.scatter(p.x[fl], p.z[fl], s=size, c=pres[fl], cmap="jet", vmin=0.0, vmax=vmax,
-                    linewidths=0)
+    sc = scatter_particles(ax, p.x, p.z, pres, p.kind, model.spacing, vmax, float(np.ptp(p.x)),
+                           float(np.ptp(p.z)))
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("z (m)")
@@ -119,9 +127,10 @@ class PressureImageWriter:
 
 @dataclass
 class SeriesCSVWriter:
-    """Samples named scalar functions of the model into a CSV (``time`` first, s)."""
+    """Samples named scalar functions of the model into a CSV (``time`` first, s); with
+    ``path = None`` the samples are only kept in memory (``array()``)."""
 
-    path: Path
+    path: Path | None
     probes: dict[str, Callable]
     units: dict[str, str] = field(default_factory=dict)
     rows: list = field(default_factory=list)
@@ -132,6 +141,8 @@ class SeriesCSVWriter:
         self.flush()
 
     def flush(self) -> None:
+        if self.path is None:
+            return
         path = Path(self.path)
         tmp = path.with_suffix(".tmp")
         with open(tmp, "w", newline="") as fh:
