@@ -26,7 +26,7 @@ from .kernels import wendland_fac, wendland_w
 from .neighbours import stencil
 from .terms.continuity import continuity_pair
 from .terms.pressure import pressure_pair
-from .terms.sps import sps_stress
+from .terms.sps import store_sps, velocity_gradient_pair
 from .terms.viscosity import artificial_pair, laminar_pair
 from .terms.xsph import xsph_pair
 
@@ -64,10 +64,7 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
         ci_dl2 = prm[P_CIDL2]
         for a in prange(n):
             if kind[a] != FLUID:
-                txx[a] = 0.0
-                txz[a] = 0.0
-                tzz[a] = 0.0
-                nut[a] = 0.0
+                store_sps(a, 0.0, 0.0, 0.0, 0.0, rho[a], cs_dl2, ci_dl2, txx, txz, tzz, nut)
                 continue
             xa = x[a]
             za = z[a]
@@ -86,20 +83,14 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
                     r2 = dx * dx + dz * dz
                     if r2 >= r2max or b == a or kind[b] != FLUID:
                         continue
-                    fac = wendland_fac(math.sqrt(r2), h, alpha) * mass[b] / rho[b]
-                    gx = fac * dx
-                    gz = fac * dz
-                    du = u[b] - ua
-                    dw = w[b] - wa
-                    dudx += du * gx
-                    dudz += du * gz
-                    dwdx += dw * gx
-                    dwdz += dw * gz
-            t1, t2, t3, nt = sps_stress(dudx, dudz, dwdx, dwdz, rho[a], cs_dl2, ci_dl2)
-            txx[a] = t1
-            txz[a] = t2
-            tzz[a] = t3
-            nut[a] = nt
+                    fac = wendland_fac(math.sqrt(r2), h, alpha)
+                    g1, g2, g3, g4 = velocity_gradient_pair(mass[b] / rho[b], ua - u[b],
+                                                            wa - w[b], fac * dx, fac * dz)
+                    dudx += g1
+                    dudz += g2
+                    dwdx += g3
+                    dwdz += g4
+            store_sps(a, dudx, dudz, dwdx, dwdz, rho[a], cs_dl2, ci_dl2, txx, txz, tzz, nut)
 
     def make_force_pass(lagged_sps):
         @njit(parallel=True, cache=True, error_model="numpy", fastmath=True)
@@ -153,10 +144,7 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
                     vx[a] = ua
                     vz[a] = wa
                     if lagged_sps:
-                        ntxx[a] = 0.0
-                        ntxz[a] = 0.0
-                        ntzz[a] = 0.0
-                        nnut[a] = 0.0
+                        store_sps(a, 0.0, 0.0, 0.0, 0.0, rhoa, cs_dl2, ci_dl2, ntxx, ntxz, ntzz, nnut)
                     continue
                 ira2 = irho2[a]
                 pa = pr2[a]
@@ -215,11 +203,12 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
                                 fx += mb * (sxx * gx + sxz * gz)
                                 fz += mb * (sxz * gx + szz * gz)
                                 if lagged_sps:
-                                    vb = mb / rhob
-                                    dudx -= vb * dux * gx
-                                    dudz -= vb * dux * gz
-                                    dwdx -= vb * duz * gx
-                                    dwdz -= vb * duz * gz
+                                    g1, g2, g3, g4 = velocity_gradient_pair(mb / rhob, dux, duz,
+                                                                            gx, gz)
+                                    dudx += g1
+                                    dudz += g2
+                                    dwdx += g3
+                                    dwdz += g4
                             if use_xsph:
                                 xs = xsph_pair(mb, irs, wendland_w(r, h, alpha))
                                 xu -= xs * dux
@@ -231,11 +220,7 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
                 vx[a] = ua + eps * xu
                 vz[a] = wa + eps * xw
                 if lagged_sps:
-                    t1, t2, t3, nt = sps_stress(dudx, dudz, dwdx, dwdz, rhoa, cs_dl2, ci_dl2)
-                    ntxx[a] = t1
-                    ntxz[a] = t2
-                    ntzz[a] = t3
-                    nnut[a] = nt
+                    store_sps(a, dudx, dudz, dwdx, dwdz, rhoa, cs_dl2, ci_dl2, ntxx, ntxz, ntzz, nnut)
         return force_pass_impl
 
     _fp = make_force_pass(False)

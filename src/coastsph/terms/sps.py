@@ -39,3 +39,21 @@ def sps_stress(dudx, dudz, dwdx, dwdz, rho, cs_dl2, ci_dl2):
     tzz = rho * (2.0 * nut * (szz - trace) - iso)
     txz = rho * (2.0 * nut * sxz)
     return txx, txz, tzz, nut
+
+
+@njit(inline="always", cache=True)
+def velocity_gradient_pair(vb, dux, duz, gx, gz):
+    """Eq. 9 contribution of neighbour b, (m_b/rho_b)(u_b - u_a) grad_a W_ab, returned as
+    (du/dx, du/dz, dw/dx, dw/dz) (1/s); ``vb`` = m_b/rho_b, ``dux, duz`` = u_a - u_b."""
+    return -vb * dux * gx, -vb * dux * gz, -vb * duz * gx, -vb * duz * gz
+
+
+@njit(inline="always", cache=True)
+def store_sps(a, dudx, dudz, dwdx, dwdz, rho, cs_dl2, ci_dl2, txx, txz, tzz, nut):
+    """Write the SPS stress and eddy viscosity of particle a from its velocity gradient; a zero
+    gradient (boundary particles) stores zeros."""
+    t1, t2, t3, nt = sps_stress(dudx, dudz, dwdx, dwdz, rho, cs_dl2, ci_dl2)
+    txx[a] = t1
+    txz[a] = t2
+    tzz[a] = t3
+    nut[a] = nt
