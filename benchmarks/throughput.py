@@ -37,25 +37,29 @@ def model_bytes(model) -> int:
     return total
 
 
-def spacing_for(n_target: int, case) -> float:
+def _case(dx: float, lagged: bool):
+    from coastsph import load_case
+    return load_case("dambreak", [f"spacing={dx!r}", "physics.sps=true", "physics.xsph_eps=0.5",
+                                  'physics.density_filter="mls"', "physics.filter_every=30",
+                                  f"physics.sps_lagged={str(lagged).lower()}"])
+
+
+def spacing_for(n_target: int, lagged: bool) -> float:
     """Spacing giving about n_target particles (fluid plus walls) for the dam-break geometry."""
-    from coastsph.cases.dambreak import build_particles
-    dx = math.sqrt(case.column_width * case.column_height / n_target)
-    for _ in range(6):
-        c = case.model_copy(update={"spacing": dx})
-        n = len(build_particles(c, 1.0))
+    from coastsph.geometry import FlumeGeometry
+    dx = math.sqrt(2.0 / n_target)
+    for _ in range(4):
+        geo = FlumeGeometry.from_case(_case(dx, lagged))
+        n = len(geo.fluid_points()[0]) + len(geo.boundary_points()[0])
         dx *= math.sqrt(n / n_target)
     return dx
 
 
 def run_one(n_target: int, steps: int, warmup: int, lagged: bool) -> dict:
-    from coastsph import DamBreakCase
-    from coastsph.cases.dambreak import build_model
-    base = DamBreakCase(physics={"sps": True, "xsph_eps": 0.5, "density_filter": "mls",
-                                 "filter_every": 30, "sps_lagged": lagged})
-    dx = spacing_for(n_target, base)
+    from coastsph import build
+    dx = spacing_for(n_target, lagged)
     rss0 = _rss_bytes()
-    model = build_model(base.model_copy(update={"spacing": dx}))
+    model = build(_case(dx, lagged), check=False).model
     for _ in range(warmup):
         model.step(model.stable_dt())
     t0 = time.perf_counter()

@@ -15,7 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from coastsph import DamBreakCase, run_dambreak
+from coastsph import load_case
+from coastsph.runner import run_case
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "tests" / "data" / "dam_break"
@@ -45,9 +46,10 @@ def main(argv=None):
     fronts, walls = {}, {}
     for label, filt in (("MLS", "mls"), ("no filter", "none")):
         t0 = time.perf_counter()
-        res = run_dambreak(DamBreakCase(spacing=a.dx, end_time=a.end_time, output_every=0.005,
-                                        image_times=[], physics={"density_filter": filt}))
-        fronts[label] = res.front
+        res = run_case(load_case("dambreak", [f"spacing={a.dx}", f"end_time={a.end_time}",
+                                              "output.probes={every=0.005}", "output.images={}",
+                                              "output.vtk={}", f'physics.density_filter="{filt}"']))
+        fronts[label] = res.probes.series("front")
         walls[label] = (time.perf_counter() - t0, res.simulation.model.iteration,
                         res.simulation.model.n)
     import matplotlib

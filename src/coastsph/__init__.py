@@ -1,19 +1,18 @@
 """coastsph: WCSPH-LES simulation of water waves over coastal structures (2-D).
 
-Data path: case (params) -> geometry builders -> Particles -> Model (state + step) ->
-Simulation (time loop, schedules, callbacks, blow-up check) -> writers.
+Data path: case file (TOML) -> :class:`Case` -> geometry -> Particles -> Model (state + step)
+-> Simulation (time loop, schedules, callbacks, blow-up check) -> probes and writers.
 """
 
-from .cases.dambreak import build_model as build_dambreak
-from .cases.dambreak import surge_front
+from .build import Built, build
+from .casefile import load_case
 from .model import Domain, Model
-from .params import DamBreakCase, PhysicsParams, TimeParams
+from .params import Case, PhysicsParams, TimeParams
 from .particles import Particles
-from .runner import run_dambreak
 from .schedules import IterationInterval, SpecifiedTimes, TimeInterval
 from .simulation import Simulation
 
-__all__ = ["build_dambreak", "surge_front", "Domain", "Model", "DamBreakCase", "PhysicsParams",
-           "TimeParams", "Particles", "run_dambreak", "IterationInterval", "SpecifiedTimes",
-           "TimeInterval", "Simulation"]
-__version__ = "0.1.0"
+__all__ = ["Built", "build", "load_case", "Domain", "Model", "Case", "PhysicsParams",
+           "TimeParams", "Particles", "IterationInterval", "SpecifiedTimes", "TimeInterval",
+           "Simulation"]
+__version__ = "0.2.0"

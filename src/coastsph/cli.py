@@ -1,26 +1,30 @@
 """The ``coastsph`` command line.
 
-Bad input gives one line on stderr naming the parameter, exit code 2, no traceback, and no
-output folder is created; a numerical blow-up gives one line and exit code 3.
+Bad input gives one line on stderr naming the key (and the flag, for the shorthand flags), exit
+code 2, no traceback, and no output folder is created or overwritten; a numerical blow-up gives
+one line and exit code 3.
 """
 
 from __future__ import annotations
 
 import sys
 from pathlib import Path
-from typing import Optional
+from typing import List, Optional
 
 import typer
-from pydantic import ValidationError
 
-from .errors import BlowUpError, ConfigError, format_validation_error
+from .errors import BlowUpError, ConfigError
 
-app = typer.Typer(add_completion=False, no_args_is_help=True,
+app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
                   help="coastsph: WCSPH-LES simulation of waves over coastal structures (2-D).")
 
-CASES = {"dambreak": "the paper's dam break: 1 m x 2 m column in a 4 m tank (Fig. 1-2)"}
-CLI_NAMES = {"spacing": "--dx", "end_time": "--end-time", "filter_every": "--filter-every",
-             "output_every": "--output-every", "image_times": "--image-times"}
+# shorthand flags of 'coastsph run' and the case keys they set
+FLAG_KEYS = {"--dx": "spacing", "--end-time": "end_time", "--filter-every": "physics.filter_every",
+             "--output-every": "output.vtk.every", "--image-times": "output.images.times",
+             "--fixed-dt": "time.dt", "--mls/--no-mls": "physics.density_filter"}
+
+SET_HELP = "override a case key, e.g. --set spacing=0.01 --set probes.0.x=3.5 (repeatable)"
+CASE_HELP = "built-in case name (see 'coastsph cases') or path to a TOML case file"
 
 
 def _fail(msg: str, code: int = 2) -> None:
@@ -28,87 +32,138 @@ def _fail(msg: str, code: int = 2) -> None:
     raise typer.Exit(code)
 
 
-def _case_from_options(name: str, **opts):
-    from .params import DamBreakCase
-    if name not in CASES:
-        import difflib
-        near = difflib.get_close_matches(name, list(CASES), n=1)
-        hint = f" (did you mean {near[0]!r}?)" if near else ""
-        raise ConfigError(f"case = {name!r}: unknown case{hint}; see 'coastsph cases'")
-    data: dict = {k: v for k, v in opts.items() if v is not None and k not in ("physics", "time")}
-    data["physics"] = {k: v for k, v in opts.get("physics", {}).items() if v is not None}
-    data["time"] = {k: v for k, v in opts.get("time", {}).items() if v is not None}
+def _annotate(msg: str, used=()) -> str:
+    """Name the shorthand flag next to the key it set ('spacing (--dx) = ...')."""
+    for flag, key in FLAG_KEYS.items():
+        if flag not in used:
+            continue
+        if msg.startswith(key + " ") or msg.startswith(key + ":"):
+            return f"{key} ({flag}){msg[len(key):]}"
+    return msg
+
+
+def _load(case: str, sets: list[str], flags=()):
+    from .casefile import load_case
     try:
-        return DamBreakCase(**data)
-    except ValidationError as e:
-        msg = format_validation_error(e)
-        for key, flag in CLI_NAMES.items():
-            if msg.startswith(key + " ") or msg.startswith(key + ":"):
-                msg = f"{key} ({flag}){msg[len(key):]}"
-        raise ConfigError(msg) from None
+        return load_case(case, sets)
+    except ConfigError as e:
+        _fail(_annotate(str(e), flags))
+
+
+def _build(c):
+    from .build import build
+    try:
+        return build(c)
+    except ConfigError as e:
+        _fail(str(e))
 
 
 @app.command()
 def cases() -> None:
     """List the built-in cases."""
-    for k, v in CASES.items():
-        typer.echo(f"{k:12s} {v}")
+    from .casefile import builtin_cases
+    for k, v in builtin_cases().items():
+        typer.echo(f"{k:24s} {v}")
 
 
 @app.command()
 def params() -> None:
-    """Print every parameter with its default, unit and meaning (Markdown)."""
+    """Print every case key with its default, unit and meaning (Markdown)."""
     from .params import parameter_table
     typer.echo(parameter_table())
 
 
 @app.command()
+def show(case: str = typer.Argument(..., help=CASE_HELP),
+         set_: List[str] = typer.Option([], "--set", help=SET_HELP)) -> None:
+    """Print the fully resolved case (defaults filled in, overrides applied) as TOML."""
+    from .casefile import case_to_toml
+    typer.echo(case_to_toml(_load(case, set_)), nl=False)
+
+
+@app.command("plot-geometry")
+def plot_geometry(case: str = typer.Argument(..., help=CASE_HELP),
+                  set_: List[str] = typer.Option([], "--set", help=SET_HELP),
+                  out: Optional[Path] = typer.Option(None, "--out", "-o",
+                                                     help="PNG path (default <name>_geometry.png)"),
+                  xlim: Optional[str] = typer.Option(None, "--xlim", help="zoom: x0,x1 (m)")) -> None:
+    """Draw the set-up (particles by kind, structures, gauges) to a PNG before anything runs."""
+    from .plotting import plot_geometry as draw
+    c = _load(case, set_)
+    zoom = None
+    if xlim is not None:
+        try:
+            zoom = tuple(float(v) for v in xlim.split(","))
+            assert len(zoom) == 2 and zoom[1] > zoom[0]
+        except (ValueError, AssertionError):
+            _fail(f"--xlim = {xlim!r}: expected x0,x1 with x1 > x0")
+    b = _build(c)
+    path = out or Path(f"{c.name}_geometry.png")
+    try:
+        draw(b, path, zoom)
+    except OSError as e:
+        _fail(f"--out = {str(path)!r}: {e.strerror or e}")
+    typer.echo(f"wrote {path} ({b.model.n} particles: {b.model.summary()['fluid']} fluid)")
+
+
+@app.command()
 def run(
-    case: str = typer.Argument(..., help="built-in case name (see 'coastsph cases')"),
-    end_time: Optional[float] = typer.Option(None, "--end-time", help="simulated end time (s)"),
-    dx: Optional[float] = typer.Option(None, "--dx", help="particle spacing (m)"),
+    case: str = typer.Argument(..., help=CASE_HELP),
+    set_: List[str] = typer.Option([], "--set", help=SET_HELP),
+    out: Optional[Path] = typer.Option(None, "--out", "-o", help="output folder (default runs/<name>)"),
+    end_time: Optional[float] = typer.Option(None, "--end-time", help="= --set end_time=... (s)"),
+    dx: Optional[float] = typer.Option(None, "--dx", help="= --set spacing=... (m)"),
     mls: Optional[bool] = typer.Option(None, "--mls/--no-mls", help="MLS density filter on/off"),
     filter_every: Optional[int] = typer.Option(None, "--filter-every", help="filter every N steps"),
     fixed_dt: Optional[float] = typer.Option(None, "--fixed-dt", help="fixed time step (s); default adaptive"),
-    output_every: Optional[float] = typer.Option(None, "--output-every", help="VTK/front interval (s)"),
+    output_every: Optional[float] = typer.Option(None, "--output-every", help="VTK interval (s)"),
     image_times: Optional[str] = typer.Option(None, "--image-times",
-                                              help="comma-separated times of pressure PNGs (s)"),
-    out: Path = typer.Option(Path("runs/dambreak"), "--out", "-o", help="output folder"),
+                                              help="comma-separated times of PNG snapshots (s)"),
     compare_mls: bool = typer.Option(False, "--compare-mls",
                                      help="run with and without MLS and draw them side by side"),
     progress: bool = typer.Option(True, "--progress/--no-progress", help="show a progress bar"),
 ) -> None:
-    """Run a case and write VTK (ParaView), pressure PNGs, the surge front CSV and a summary."""
-    from .runner import comparison_figure, hydrostatic_scale, run_dambreak
-    physics = {"density_filter": None if mls is None else ("mls" if mls else "none"),
-               "filter_every": filter_every}
-    timep = {"dt_mode": "fixed" if fixed_dt is not None else None, "dt": fixed_dt}
-    try:
-        times = None
-        if image_times is not None:
-            try:
-                times = [float(t) for t in image_times.split(",") if t.strip()]
-            except ValueError:
-                raise ConfigError(f"image_times (--image-times) = {image_times!r}: not a list of numbers")
-        c = _case_from_options(case, end_time=end_time, spacing=dx, output_every=output_every,
-                               image_times=times, physics=physics, time=timep)
-        if compare_mls and not [t for t in c.image_times if t <= c.end_time]:
-            raise ConfigError(f"image_times (--image-times) = {c.image_times}: --compare-mls needs "
-                              f"at least one time <= end_time = {c.end_time} s")
-    except ConfigError as e:
-        _fail(str(e))
+    """Run a case: probes.nc/probes.csv, VTK series, PNG snapshots, dt log and summary."""
+    from .runner import comparison_figure, hydrostatic_scale, run_case
+    sets = list(set_)
+    flags = [f for f, v in (("--dx", dx), ("--end-time", end_time), ("--filter-every", filter_every),
+                            ("--output-every", output_every), ("--image-times", image_times),
+                            ("--fixed-dt", fixed_dt), ("--mls/--no-mls", mls)) if v is not None]
+    for val, key in ((end_time, "end_time"), (dx, "spacing"), (filter_every, "physics.filter_every"),
+                     (output_every, "output.vtk.every")):
+        if val is not None:
+            sets.append(f"{key}={val!r}" if not isinstance(val, float) or val == val else f"{key}=nan")
+    if mls is not None:
+        sets.append(f'physics.density_filter="{"mls" if mls else "none"}"')
+    if fixed_dt is not None:
+        sets += ['time.dt_mode="fixed"', f"time.dt={fixed_dt!r}"]
+    if image_times is not None:
+        try:
+            times = [float(t) for t in image_times.split(",") if t.strip()]
+        except ValueError:
+            _fail(f"output.images.times (--image-times) = {image_times!r}: not a list of numbers")
+        sets.append(f"output.images.times={times!r}")
+    c = _load(case, sets, flags)
+    if compare_mls and not [t for t in (c.output.images.times or []) if t <= c.end_time]:
+        _fail(f"output.images.times (--image-times) = {c.output.images.times}: --compare-mls needs "
+              f"at least one time <= end_time = {c.end_time} s")
+    out = out or Path("runs") / c.name
     try:
         if compare_mls:
+            from .build import build
             results = {}
             for lab, filt in (("no filter", "none"), ("MLS", "mls")):
                 cc = c.model_copy(update={"physics": c.physics.model_copy(update={"density_filter": filt})})
                 sub = out / ("no_filter" if filt == "none" else "mls")
+                b = _build(cc)
                 typer.echo(f"running {lab} -> {sub}")
-                results[lab] = run_dambreak(cc, sub, progress=progress)
-            path = comparison_figure(results, out / "mls_comparison.png", vmax=hydrostatic_scale(c))
+                results[lab] = run_case(cc, sub, progress=progress, built=b)
+            path = comparison_figure(results, out / "mls_comparison.png",
+                                     vmax=hydrostatic_scale(results["MLS"].built))
             typer.echo(f"wrote {path}")
         else:
-            res = run_dambreak(c, out, progress=progress)
+            b = _build(c)
+            res = run_case(c, out, progress=progress, built=b)
             sim = res.simulation
             typer.echo(f"done: t = {sim.model.time:.4g} s, {sim.model.iteration} steps, "
                        f"{sim.model.n} particles, wall {sim.wall_time:.1f} s -> {out}")
@@ -118,6 +173,19 @@ def run(
         _fail(str(e))
     except OSError as e:
         _fail(f"output folder = {str(out)!r}: {e.strerror or e}")
+
+
+@app.command()
+def plot(run_dir: Path = typer.Argument(..., help="a finished (or interrupted) run folder"),
+         animate: bool = typer.Option(True, "--animate/--no-animate",
+                                      help="also write an animation (GIF, or MP4 with ffmpeg)"),
+         out: Optional[Path] = typer.Option(None, "--out", "-o", help="folder (default RUN_DIR/plots)")) -> None:
+    """Draw a run: probe series (against measured data named in the case), snapshots, animation."""
+    from .plotting import plot_run
+    if not (run_dir / "summary.json").is_file():
+        _fail(f"run_dir = {str(run_dir)!r}: not a coastsph run folder (no summary.json)")
+    for p in plot_run(run_dir, animate=animate, out=out):
+        typer.echo(f"wrote {p}")
 
 
 def main() -> None:

@@ -25,6 +25,7 @@ from numba import njit, prange
 from .kernels import wendland_fac, wendland_w
 from .neighbours import stencil
 from .terms.continuity import continuity_pair
+from .terms.density_diffusion import diffusion_pair
 from .terms.pressure import pressure_pair
 from .terms.sps import store_sps, velocity_gradient_pair
 from .terms.viscosity import artificial_pair, laminar_pair
@@ -35,15 +36,17 @@ FIXED = 1
 MOVING = 2
 
 # indices into prm
-P_H, P_ALPHA, P_NU0, P_AVISC, P_C0, P_RHO0, P_GAMMA, P_G, P_EPS, P_ETA2, P_CSDL2, P_CIDL2 = range(12)
-N_PRM = 12
+(P_H, P_ALPHA, P_NU0, P_AVISC, P_C0, P_RHO0, P_GAMMA, P_G, P_EPS, P_ETA2, P_CSDL2, P_CIDL2, P_DD,
+ P_DDH) = range(14)
+N_PRM = 14
 
 _CACHE: dict = {}
 
 
-def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool = True):
+def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool = True,
+                      diffusion: bool = False):
     """Return ``(sps_pass, force_pass)`` compiled for the given options."""
-    key = (viscosity, bool(sps), bool(xsph))
+    key = (viscosity, bool(sps), bool(xsph), bool(diffusion))
     if key in _CACHE:
         return _CACHE[key]
     if viscosity not in ("laminar", "artificial"):
@@ -51,6 +54,7 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
     use_laminar = viscosity == "laminar"
     use_sps = bool(sps)
     use_xsph = bool(xsph)
+    use_dd = bool(diffusion)
 
     @njit(parallel=True, cache=True, error_model="numpy", fastmath=True)
     def sps_pass(x, z, u, w, rho, mass, kind, cell_start, xmin, zmin, cell, ncx, ncz, prm,
@@ -111,6 +115,8 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
             eta2 = prm[P_ETA2]
             cs_dl2 = prm[P_CSDL2]
             ci_dl2 = prm[P_CIDL2]
+            dd_coef = prm[P_DD]
+            dd_h = prm[P_DDH]
             r2max = 4.0 * h * h
             cexp = 0.5 * (gam - 1.0)
             for a in prange(n):
@@ -196,6 +202,9 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
                             fx += lv * dux
                             fz += lv * duz
                         if kind[b] == FLUID:
+                            if use_dd:
+                                dr += diffusion_pair(dd_coef, mb / rhob, rhoa - rhob, -dd_h * dz,
+                                                     fac * r2, ire)
                             if use_sps:
                                 sxx = sa_xx + txx[b] * irb2
                                 sxz = sa_xz + txz[b] * irb2

@@ -29,7 +29,8 @@ from numba import njit, prange
 from .eos import pressures, pressures_and_reciprocals, tait_b
 from .filters import density_filter
 from .interaction import (N_PRM, P_ALPHA, P_AVISC, P_C0, P_CIDL2, P_CSDL2, P_EPS, P_ETA2, P_G,
-                          P_GAMMA, P_H, P_NU0, P_RHO0, build_interaction, timestep_limits)
+                          P_DD, P_DDH, P_GAMMA, P_H, P_NU0, P_RHO0,
+                          build_interaction, timestep_limits)
 from .kernels import wendland_alpha
 from .neighbours import Grid, sort_by_cell
 from .params import PhysicsParams, TimeParams, sound_speed
@@ -136,7 +137,10 @@ class Model:
         self.prm[P_ETA2] = 0.01 * self.h * self.h
         self.prm[P_CSDL2] = (ph.cs_smagorinsky * self.spacing) ** 2
         self.prm[P_CIDL2] = ph.ci_blinn * self.spacing ** 2
-        self._sps_pass, self._force_pass = build_interaction(ph.viscosity, ph.sps, ph.xsph_eps > 0)
+        self.prm[P_DD] = 2.0 * ph.density_diffusion * self.h * self.c0
+        self.prm[P_DDH] = ph.rho0 * ph.gravity / (self.c0 * self.c0)
+        self._sps_pass, self._force_pass = build_interaction(ph.viscosity, ph.sps, ph.xsph_eps > 0,
+                                                             ph.density_diffusion > 0)
         self._lagged = ph.sps and ph.sps_lagged
         d = self.domain
         self.grid = Grid.covering(d.xmin, d.xmax, d.zmin, d.zmax, (2.0 + SKIN) * self.h)
@@ -144,6 +148,8 @@ class Model:
         self.dt_limits = (math.inf, math.inf, math.inf)
         self.filter_applications = 0
         self.removed = 0
+        self.removed_x: list = []        # x (m) of removed fluid, one array per removal
+        self.removed_volume: list = []   # their volumes per metre width (m^3/m)
         self._apply_motions(self.particles, self.time)
 
     # ------------------------------------------------------------------ helpers
@@ -272,6 +278,10 @@ class Model:
         if k == 0:
             return 0
         tau = [a[keep] for a in (self.F.txx, self.F.txz, self.F.tzz, self.F.nut)]
+        p = self.particles
+        gone = mask & (p.kind == FLUID)
+        self.removed_x.append(p.x[gone].copy())
+        self.removed_volume.append(p.mass[gone] / p.rho[gone])
         self.particles.permute(keep)
         self._alloc()
         self.F.txx, self.F.txz, self.F.tzz, self.F.nut = tau

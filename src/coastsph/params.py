@@ -9,9 +9,9 @@ Validation errors are turned into one-line messages naming the offending key by
 from __future__ import annotations
 
 import math
-from typing import Literal
+from typing import Annotated, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 
 def _f(default, unit: str, description: str, **kw):
@@ -50,6 +50,9 @@ class PhysicsParams(StrictModel):
     xsph_eps: float = _f(0.5, "-", "XSPH coefficient epsilon (Eq. 11); 0 switches XSPH off", ge=0, le=1)
     density_filter: Literal["mls", "shepard", "none"] = _f(
         "mls", "-", "density filter: MLS (Dilts 1999), Shepard, or none")
+    density_diffusion: float = _f(
+        0.0, "-", "delta of the density diffusion term (Molteni & Colagrossi 2009, Fourtakas et al. "
+        "2019 hydrostatic form; DualSPHysics uses 0.1); 0 = off, the paper's model", ge=0, le=1)
     filter_every: int = _f(30, "steps", "apply the density filter every N steps (0 = never)", ge=0)
     boundary_layers: int = _f(3, "-", "number of staggered dynamic-boundary particle layers", ge=2, le=6)
 
@@ -64,36 +67,229 @@ class TimeParams(StrictModel):
     dt_min: float = _f(1.0e-8, "s", "smallest allowed dt; a smaller one is reported as a blow-up", gt=0)
 
 
-class DamBreakCase(StrictModel):
-    """The paper's dam break (its Fig. 1): a water column against the left wall of a dry tank."""
+Point = tuple[float, float]
 
-    name: Literal["dambreak"] = "dambreak"
-    tank_length: float = _f(4.0, "m", "inner length of the tank", gt=0)
-    tank_height: float = _f(3.0, "m", "inner height of the tank walls", gt=0)
-    column_width: float = _f(1.0, "m", "width of the water column against the left wall", gt=0)
-    column_height: float = _f(2.0, "m", "height of the water column", gt=0)
-    spacing: float = _f(0.02, "m", "initial particle spacing (dx = dz)", gt=0)
-    end_time: float = _f(1.5, "s", "simulated time at which the run stops", gt=0)
-    physics: PhysicsParams = Field(default_factory=PhysicsParams)
-    time: TimeParams = Field(default_factory=TimeParams)
-    output_every: float = _f(0.05, "s", "interval between VTK snapshots and front samples", gt=0)
-    image_times: list[float] = _f([0.4, 0.8, 1.2], "s", "times of the PNG pressure snapshots")
+
+class ScheduleConfig(StrictModel):
+    """When something happens: give exactly one of ``every`` (s), ``iterations`` (steps) or
+    ``times`` (s); an empty table means never."""
+
+    every: float | None = _f(None, "s", "every this many seconds of simulated time, from t = 0", gt=0)
+    iterations: int | None = _f(None, "steps", "every this many time steps, from step 0", ge=1)
+    times: list[float] | None = _f(None, "s", "at these simulated times")
 
     @model_validator(mode="after")
-    def _check_geometry(self):
-        if self.column_height > self.tank_height:
-            raise ValueError(f"column_height = {self.column_height} m is taller than tank_height = "
-                             f"{self.tank_height} m")
-        if self.column_width >= self.tank_length:
-            raise ValueError(f"column_width = {self.column_width} m does not fit tank_length = "
-                             f"{self.tank_length} m")
-        if self.spacing > min(self.column_width, self.column_height) / 4:
-            raise ValueError(f"spacing = {self.spacing} m is too coarse: the column must be at least "
-                             "4 particles wide and high")
-        n_est = (self.column_width * self.column_height) / self.spacing ** 2
-        if n_est > 2.0e7:
-            raise ValueError(f"spacing = {self.spacing} m gives about {n_est:.3g} fluid particles "
-                             "(more than 2e7)")
+    def _one(self):
+        given = [k for k in ("every", "iterations", "times") if getattr(self, k) is not None]
+        if len(given) > 1:
+            raise ValueError(f"give one of every, iterations, times (got {', '.join(given)})")
+        if self.times is not None and any(t < 0 for t in self.times):
+            raise ValueError(f"times = {self.times}: negative time")
+        return self
+
+    @property
+    def active(self) -> bool:
+        return any(getattr(self, k) is not None for k in ("every", "iterations", "times"))
+
+
+class FlumeConfig(StrictModel):
+    """The flume (tank): x from 0 at the seaward (paddle) end to ``length``, z up."""
+
+    length: float = _f(4.0, "m", "inner length of the flume", gt=0)
+    height: float = _f(3.0, "m", "height of the flume walls above z = 0", gt=0)
+    left_wall: bool = _f(True, "-", "a wall of boundary particles at x = 0")
+    right_wall: bool = _f(True, "-", "a wall of boundary particles at x = length")
+
+
+class BathymetryConfig(StrictModel):
+    """The bed as a polyline of (x, z) points (m), x increasing; flat beyond the end points.
+    Omitted: a flat bed at z = 0."""
+
+    points: list[Point] = _f([(0.0, 0.0)], "m", "bed polyline [[x, z], ...], x strictly increasing",
+                             min_length=1)
+
+    @field_validator("points")
+    @classmethod
+    def _increasing(cls, pts):
+        for i in range(1, len(pts)):
+            if not pts[i][0] > pts[i - 1][0]:
+                raise ValueError(f"x must increase strictly, but point {i} has x = {pts[i][0]} "
+                                 f"after x = {pts[i - 1][0]}")
+        return pts
+
+
+class _Trapezoid(StrictModel):
+    name: str = _f(..., "-", "name of the structure (groups its boundary particles; used by force probes)",
+                   min_length=1, max_length=64)
+    toe: float = _f(..., "m", "x of the seaward toe, where the seaward face meets the bed")
+    crest_width: float = _f(..., "m", "width of the flat crest", ge=0)
+    seaward_slope: float = _f(..., "-", "seaward face slope as horizontal run per unit rise "
+                              "(cot; 0 = vertical)", ge=0)
+    landward_slope: float = _f(..., "-", "landward face slope as horizontal run per unit rise "
+                               "(cot; 0 = vertical)", ge=0)
+
+
+class SeawallConfig(_Trapezoid):
+    """A trapezoidal sea wall standing on the bed: seaward face from the toe up to the crest,
+    flat crest, landward face down until it meets the bed again."""
+
+    type: Literal["seawall"] = "seawall"
+    crest_height: float = _f(..., "m", "crest elevation above the bed at the toe", gt=0)
+
+
+class BreakwaterConfig(_Trapezoid):
+    """A trapezoidal (submerged) breakwater standing on the bed."""
+
+    type: Literal["breakwater"] = "breakwater"
+    height: float = _f(..., "m", "crest elevation above the bed at the toe", gt=0)
+
+
+class PolygonConfig(StrictModel):
+    """Any solid as a simple polygon of (x, z) points (m), closed automatically."""
+
+    type: Literal["polygon"] = "polygon"
+    name: str = _f(..., "-", "name of the structure", min_length=1, max_length=64)
+    points: list[Point] = _f(..., "m", "polygon vertices [[x, z], ...]", min_length=3)
+
+
+Structure = Annotated[Union[SeawallConfig, BreakwaterConfig, PolygonConfig], Field(discriminator="type")]
+
+
+class WaterBlock(StrictModel):
+    """A rectangle of water (m), e.g. a dam-break column or a reservoir."""
+
+    x0: float = _f(..., "m", "left edge")
+    x1: float = _f(..., "m", "right edge")
+    z0: float = _f(..., "m", "bottom edge")
+    z1: float = _f(..., "m", "top edge (its hydrostatic surface)")
+
+    @model_validator(mode="after")
+    def _order(self):
+        if not self.x1 > self.x0:
+            raise ValueError(f"x1 = {self.x1} must be larger than x0 = {self.x0}")
+        if not self.z1 > self.z0:
+            raise ValueError(f"z1 = {self.z1} must be larger than z0 = {self.z0}")
+        return self
+
+
+class WaterConfig(StrictModel):
+    """Where the water is at t = 0 (at rest, hydrostatic)."""
+
+    level: float | None = _f(None, "m", "still-water level z; omitted: no still water")
+    fill: Literal["connected", "all"] = _f(
+        "connected", "-", "'connected': only water connected to the seaward end (x = 0) below the "
+        "level, so land behind a sea wall stays dry; 'all': every wet point below the level")
+    blocks: list[WaterBlock] = _f([], "m", "extra rectangles of water [[water.blocks]]")
+    settle_time: float | None = _f(
+        None, "s", "damped settling run before t = 0 (coastsph.settle); omitted: 0.3 s when there "
+        "is still water and no water block, else 0", ge=0, le=100)
+
+
+class _Probe(StrictModel):
+    name: str = _f(..., "-", "probe name (a NetCDF coordinate value and a CSV column prefix)",
+                   min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.+-]+$")
+    data: str | None = _f(None, "-", "file of measurements (two columns: time s, value) to plot "
+                          "against, relative to the case file")
+    data_scale: float = _f(1.0, "-", "factor turning the data file's values into SI (0.01 for cm)")
+    data_time_shift: float = _f(0.0, "s", "added to the data file's times to put them on the run's clock")
+
+
+class SurfaceProbe(_Probe):
+    """Free-surface elevation z (m) at x: the highest z where the kernel-interpolated fluid
+    volume fraction sum_b V_b W reaches 0.5 (as DualSPHysics' surface gauges)."""
+
+    type: Literal["surface"] = "surface"
+    x: float = _f(..., "m", "x of the gauge")
+
+
+class InundationProbe(_Probe):
+    """Water depth (m) above the local ground (bed or structure) at x; 0 when dry."""
+
+    type: Literal["inundation"] = "inundation"
+    x: float = _f(..., "m", "x of the gauge")
+
+
+class PressureProbe(_Probe):
+    """Pressure (Pa) at a point, Shepard-normalised kernel interpolation over fluid only."""
+
+    type: Literal["pressure"] = "pressure"
+    x: float = _f(..., "m", "x of the point")
+    z: float = _f(..., "m", "z of the point")
+
+
+class VelocityProbe(_Probe):
+    """Velocity (u, w) (m/s) at a point, Shepard-normalised over fluid only."""
+
+    type: Literal["velocity"] = "velocity"
+    x: float = _f(..., "m", "x of the point")
+    z: float = _f(..., "m", "z of the point")
+
+
+class OvertoppingProbe(_Probe):
+    """Cumulative volume per metre width (m^3/m) that crossed the vertical section at x
+    (landward of a crest), and its rate (m^3/s per m)."""
+
+    type: Literal["overtopping"] = "overtopping"
+    x: float = _f(..., "m", "x of the section (place it at or landward of the crest)")
+
+
+class ForceProbe(_Probe):
+    """Force per metre width (N/m) that the water exerts on a named structure."""
+
+    type: Literal["force"] = "force"
+    structure: str = _f(..., "-", "name of the structure ('flume' for the flume walls and bed)")
+
+
+class FrontProbe(_Probe):
+    """Largest x (m) of water within 2.5 spacings of the ground (a dam-break surge front)."""
+
+    type: Literal["front"] = "front"
+
+
+Probe = Annotated[Union[SurfaceProbe, InundationProbe, PressureProbe, VelocityProbe,
+                        OvertoppingProbe, ForceProbe, FrontProbe], Field(discriminator="type")]
+
+
+class ImagesConfig(ScheduleConfig):
+    """PNG snapshots of the particles coloured by a field."""
+
+    field: Literal["pressure", "speed", "u", "w", "density"] = _f(
+        "pressure", "-", "colour field: pressure (Pa), speed, u, w (m/s) or density (kg/m^3)")
+
+
+class OutputConfig(StrictModel):
+    """What a run writes, and when (each a schedule)."""
+
+    probes: ScheduleConfig = _f(ScheduleConfig(every=0.01), "-",
+                                "probe sampling schedule (probes.nc and probes.csv)")
+    vtk: ScheduleConfig = _f(ScheduleConfig(every=0.05), "-", "VTK particle snapshots (vtk/*.vtu + .pvd)")
+    images: ImagesConfig = _f(ImagesConfig(), "-", "PNG snapshots (images/*.png)")
+
+
+class Case(StrictModel):
+    """A 2-D flume case: geometry, water, physics, time stepping, probes and outputs."""
+
+    name: str = _f("case", "-", "case name (the default output folder is runs/<name>)",
+                   min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.-]+$")
+    description: str = _f("", "-", "one line on what the case is", max_length=500)
+    source: str = _f("", "-", "where the set-up comes from (paper, experiment)", max_length=1000)
+    spacing: float = _f(0.02, "m", "initial particle spacing Delta (dx = dz)", gt=0)
+    end_time: float = _f(1.5, "s", "simulated time at which the run stops", gt=0)
+    flume: FlumeConfig = Field(default_factory=FlumeConfig)
+    bathymetry: BathymetryConfig = Field(default_factory=BathymetryConfig)
+    structures: list[Structure] = _f([], "-", "solid structures [[structures]] (type seawall, "
+                                     "breakwater or polygon)")
+    water: WaterConfig = Field(default_factory=WaterConfig)
+    physics: PhysicsParams = Field(default_factory=PhysicsParams)
+    time: TimeParams = Field(default_factory=TimeParams)
+    probes: list[Probe] = _f([], "-", "probes [[probes]] (type surface, inundation, pressure, "
+                             "velocity, overtopping, force, front)")
+    output: OutputConfig = Field(default_factory=OutputConfig)
+
+    @model_validator(mode="after")
+    def _check(self):
+        from .geometry import validate_case_geometry
+        validate_case_geometry(self)
         return self
 
 
@@ -102,17 +298,52 @@ def sound_speed(phys: PhysicsParams, depth: float) -> float:
     return phys.sound_speed_factor * math.sqrt(max(phys.gravity, 1e-12) * depth)
 
 
-def parameter_table() -> str:
-    """Markdown table of every case parameter: key, default, unit, meaning (for docs and CLI)."""
-    def rows(model, prefix):
-        out = []
-        for name, f in model.model_fields.items():
-            if name in ("physics", "time", "name"):
+def _rows(model, prefix: str, note: str = "", only=None, skip=()) -> list[str]:
+    import typing
+    from pydantic_core import PydanticUndefined
+    out = []
+    for name, f in model.model_fields.items():
+        if (only is not None and name not in only) or name in skip:
+            continue
+        ann = f.annotation
+        sub = ann if isinstance(ann, type) and issubclass(ann, BaseModel) else None
+        if sub is not None and not issubclass(sub, ScheduleConfig):
+            out += _rows(sub, f"{prefix}{name}.")
+            continue
+        if typing.get_origin(ann) is list:
+            item = typing.get_args(ann)[0]
+            if typing.get_origin(item) is typing.Annotated:
+                item = typing.get_args(item)[0]
+            members = [m for m in typing.get_args(item) if isinstance(m, type)] or \
+                ([item] if isinstance(item, type) and issubclass(item, BaseModel) else [])
+            if members and all(issubclass(m, BaseModel) for m in members):
+                out.append(f"| `{prefix}{name}` | [] | - | {f.description} |")
+                common = set.intersection(*(set(m.model_fields) for m in members)) - {"type"} \
+                    if len(members) > 1 else set()
+                if common:
+                    out += _rows(members[0], f"{prefix}{name}[].", " (every type)", only=common)
+                for m in members:
+                    t = m.model_fields.get("type")
+                    tag = f" (type = \"{t.default}\")" if t is not None else ""
+                    out += _rows(m, f"{prefix}{name}[].", tag, skip=common)
                 continue
-            unit = (f.json_schema_extra or {}).get("unit", "")
-            d = f.default if f.default_factory is None else f.default_factory()
-            out.append(f"| `{prefix}{name}` | {d} | {unit} | {f.description} |")
-        return out
+        if name == "type" and note:
+            continue
+        unit = (f.json_schema_extra or {}).get("unit", "")
+        if f.default_factory is not None:
+            d = f.default_factory()
+        elif f.default is PydanticUndefined:
+            d = "required"
+        else:
+            d = f.default
+        if isinstance(d, BaseModel):
+            d = "{" + ", ".join(f"{k} = {v}" for k, v in d.model_dump(exclude_none=True).items()) + "}"
+        desc = (f.description or "") + note
+        out.append(f"| `{prefix}{name}` | {d} | {unit} | {desc} |")
+    return out
+
+
+def parameter_table() -> str:
+    """Markdown table of every case key: key, default, unit, meaning (README, ``coastsph params``)."""
     lines = ["| key | default | unit | meaning |", "|---|---|---|---|"]
-    lines += rows(DamBreakCase, "") + rows(PhysicsParams, "physics.") + rows(TimeParams, "time.")
-    return "\n".join(lines)
+    return "\n".join(lines + _rows(Case, ""))

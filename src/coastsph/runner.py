@@ -11,19 +11,36 @@ from pathlib import Path
 
 import numpy as np
 
-from .cases.dambreak import build_model, surge_front
-from .params import DamBreakCase
-from .schedules import SpecifiedTimes, TimeInterval
+from .build import Built, build
+from .params import Case, ScheduleConfig
+from .probes import ProbeRecorder, make_probes
+from .schedules import IterationInterval, SpecifiedTimes, TimeInterval
 from .simulation import Simulation
-from .writers import PressureImageWriter, SeriesCSVWriter, VTKWriter, scatter_particles
+from .writers import ImageWriter, VTKWriter, scatter_particles
 
 
 @dataclass
 class RunResult:
+    built: Built
     simulation: Simulation
     folder: Path | None
-    front: np.ndarray          # columns: time (s), front position (m)
+    probes: ProbeRecorder
     snapshots: dict            # image time -> (x, z, p, kind) copies
+
+    @property
+    def model(self):
+        return self.simulation.model
+
+
+def schedule_of(cfg: ScheduleConfig):
+    """The schedule object of a schedule table (None when the table is empty)."""
+    if cfg.every is not None:
+        return TimeInterval(cfg.every)
+    if cfg.iterations is not None:
+        return IterationInterval(cfg.iterations)
+    if cfg.times is not None:
+        return SpecifiedTimes(list(cfg.times))
+    return None
 
 
 def prepare_folder(out: Path) -> Path:
@@ -36,56 +53,93 @@ def prepare_folder(out: Path) -> Path:
     for sub in ("vtk", "images"):
         if (out / sub).is_dir():
             shutil.rmtree(out / sub)
+    for f in ("probes.csv", "probes.nc", "dt.csv", "summary.json", "case.toml", "run.log"):
+        if (out / f).exists():
+            (out / f).unlink()
     return out
 
 
-def hydrostatic_scale(case: DamBreakCase) -> float:
-    """Colour-scale top for pressure pictures: rho0 g H of the initial column (Pa)."""
-    return case.physics.rho0 * case.physics.gravity * case.column_height
+def hydrostatic_scale(built: Built) -> float:
+    """Colour-scale top for pressure pictures: rho0 g h0 (Pa)."""
+    ph = built.case.physics
+    return ph.rho0 * ph.gravity * built.depth
 
 
-def run_dambreak(case: DamBreakCase, out: Path | None = None, progress: bool = False,
-                 vtk: bool = True) -> RunResult:
-    """Run the dam break; with ``out`` write VTK series, pressure PNGs, front CSV, dt log, summary."""
-    model = build_model(case)
+def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: bool = True,
+             built: Built | None = None) -> RunResult:
+    """Build and run a case.  With ``out``: probes.nc / probes.csv, VTK series (vtk/*.vtu and
+    particles.pvd), PNG snapshots, dt.csv, summary.json (the run log: code version, dt
+    statistics, wall time, counts), case.toml (the resolved case) and run.log."""
+    from . import __version__
+    from .casefile import case_to_toml
+    built = built or build(case)
+    model = built.model
     dt = case.time.dt if case.time.dt_mode == "fixed" else None
     sim = Simulation(model, stop_time=case.end_time, dt=dt, progress=progress)
-    front = SeriesCSVWriter(None if out is None else Path(out) / "front.csv",
-                            {"front": surge_front}, {"front": "m"})
     snapshots: dict = {}
+    oc = case.output
 
     def grab(s):
         m = s.model
         p = m.particles
         snapshots[round(m.time, 9)] = (p.x.copy(), p.z.copy(), m.pressure(), p.kind.copy())
 
-    image_times = [t for t in case.image_times if t <= case.end_time + 1e-12]
-    sim.add_callback(grab, SpecifiedTimes(list(image_times)), "snapshots")
-    sim.add_callback(front, TimeInterval(case.output_every), "front")
     if out is not None:
         out = prepare_folder(out)
-        (out / "vtk").mkdir()
-        (out / "images").mkdir()
-        if vtk:
-            sim.add_callback(VTKWriter(out / "vtk"), TimeInterval(case.output_every), "vtk")
-        sim.add_callback(PressureImageWriter(out / "images", vmax=hydrostatic_scale(case)),
-                         SpecifiedTimes(list(image_times)), "images")
-        (out / "case.json").write_text(case.model_dump_json(indent=2))
+        (out / "case.toml").write_text(case_to_toml(case))
+    recorder = ProbeRecorder(make_probes(built), built, out)
+    sched = schedule_of(oc.probes)
+    if sched is not None:
+        sim.add_callback(recorder, sched, "probes", finalize=recorder.finalize)
+    img = schedule_of(oc.images)
+    if img is not None:
+        sim.add_callback(grab, schedule_of(oc.images), "snapshots")
+    if out is not None:
+        if vtk and schedule_of(oc.vtk) is not None:
+            (out / "vtk").mkdir()
+            sim.add_callback(VTKWriter(out / "vtk"), schedule_of(oc.vtk), "vtk")
+        if img is not None:
+            (out / "images").mkdir()
+            vmax = hydrostatic_scale(built) if oc.images.field == "pressure" else None
+            sim.add_callback(ImageWriter(out / "images", colour_by=oc.images.field, vmax=vmax,
+                                         geometry=built.geometry), img, "images")
+        log = (out / "run.log").open("w")
+        log.write(f"coastsph {__version__}: case {case.name!r}, {model.n} particles "
+                  f"({model.summary()['fluid']} fluid), spacing {case.spacing} m, h0 = "
+                  f"{built.depth:.4g} m, c0 = {model.c0:.4g} m/s\n")
+        geo = built.geometry
+        if geo.represented_level is not None:
+            log.write(f"still-water level: water.level = {case.water.level} m, represented by the "
+                      f"particles as {geo.represented_level:.6g} m\n")
+        if built.settled.get("steps"):
+            log.write(f"settled before t = 0: {built.settled['steps']} damped steps, residual speed "
+                      f"{built.settled['vmax']:.3g} m/s set to 0\n")
+        log.write(f"{sim!r}\n")
+        log.flush()
     t0 = time.perf_counter()
     try:
         sim.run()
+    except BaseException as e:
+        if out is not None:
+            log.write(f"stopped: {type(e).__name__}: {e}\n")
+        raise
     finally:
         if out is not None:
-            _write_logs(sim, out, time.perf_counter() - t0)
-    return RunResult(sim, out, front.array(), snapshots)
+            wall = time.perf_counter() - t0
+            _write_logs(sim, out, wall, __version__, case)
+            log.write(f"t = {model.time:.6g} s, {model.iteration} steps, wall {wall:.1f} s, "
+                      f"stop: {sim.stop_reason or 'error'}\n")
+            log.close()
+    return RunResult(built, sim, out, recorder, snapshots)
 
 
-def _write_logs(sim: Simulation, out: Path, wall: float) -> None:
+def _write_logs(sim: Simulation, out: Path, wall: float, version: str, case: Case) -> None:
     m = sim.model
     dts = np.asarray(sim.dt_history)
     np.savetxt(out / "dt.csv", np.column_stack([np.cumsum(dts), dts]) if dts.size else np.zeros((0, 2)),
                delimiter=",", header="time_s,dt_s", comments="", fmt="%.9g")
     summary = {
+        "coastsph_version": version, "case": case.name,
         "time_s": m.time, "steps": m.iteration, "wall_s": wall, "particles": m.n,
         **{k: v for k, v in m.summary().items()},
         "dt_min_s": float(dts.min()) if dts.size else math.nan,
@@ -95,6 +149,7 @@ def _write_logs(sim: Simulation, out: Path, wall: float) -> None:
         "density_filter_applications": m.filter_applications,
         "removed_particles": m.removed,
         "stop_reason": sim.stop_reason,
+        "resolved_case": json.loads(case.model_dump_json()),
     }
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
 

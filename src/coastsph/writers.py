@@ -1,9 +1,10 @@
 """Writers: they read the model and write files, and never change the model.
 
 - :class:`VTKWriter` - one ``.vtu`` file of particles per snapshot (position, velocity, density,
-  pressure, kind, group) and a ``.pvd`` series index that ParaView opens, rewritten after each
-  snapshot so that an interrupted run still has a valid index.
-- :class:`PressureImageWriter` - PNG images of the particles coloured by pressure.
+  pressure, kind, group; written with meshio, read back by ``coastsph plot``) and a ``.pvd``
+  series index that ParaView opens, rewritten after each snapshot so that an interrupted run
+  still has a valid index.
+- :class:`ImageWriter` - PNG images of the particles coloured by a field (pressure by default).
 - :class:`SeriesCSVWriter` - a CSV of named scalar probes (e.g. the surge front) over time.
 """
 
@@ -39,21 +40,25 @@ class VTKWriter:
         self.folder = Path(self.folder)
 
     def __call__(self, sim) -> None:
-        from pyevtk.hl import pointsToVTK
+        import meshio
         m = sim.model
         p = m.particles
         k = len(self.entries)
-        stem = self.folder / f"{self.prefix}_{k:05d}"
+        name = f"{self.prefix}_{k:05d}.vtu"
+        n = len(p)
+        pts = np.column_stack([p.x, np.zeros(n), p.z])
         data = {
-            "velocity": (np.ascontiguousarray(p.u), np.zeros(len(p)), np.ascontiguousarray(p.w)),
+            "velocity": np.column_stack([p.u, np.zeros(n), p.w]),
             "density": np.ascontiguousarray(p.rho),
-            "pressure": np.ascontiguousarray(m.pressure()),
+            "pressure": m.pressure(),
             "kind": p.kind.astype(np.int32),
             "group": p.group.astype(np.int32),
         }
-        pointsToVTK(str(stem), np.ascontiguousarray(p.x), np.zeros(len(p)),
-                    np.ascontiguousarray(p.z), data=data)
-        self.entries.append((m.time, stem.name + ".vtu"))
+        tmp = self.folder / (name + ".tmp.vtu")
+        meshio.write_points_cells(tmp, pts, [("vertex", np.arange(n).reshape(-1, 1))],
+                                  point_data=data, binary=True)
+        os.replace(tmp, self.folder / name)
+        self.entries.append((m.time, name))
         self.write_index()
 
     def write_index(self) -> None:
@@ -75,25 +80,51 @@ def marker_size(ax, spacing: float, xrange: float, zrange: float) -> float:
     return max(0.05, (0.9 * spacing * scale) ** 2)
 
 
-def scatter_particles(ax, x, z, pres, kind, spacing: float, vmax: float, xrange: float,
-                      zrange: float):
-    """Walls in grey, fluid coloured by pressure (Pa) on [0, vmax]; markers sized so that a
+FIELD_LABELS = {"pressure": "pressure (Pa)", "speed": "speed (m/s)", "u": "u (m/s)",
+                "w": "w (m/s)", "density": "density (kg/m^3)"}
+
+
+def particle_field(model, name: str) -> np.ndarray:
+    """A per-particle field by name: pressure (Pa), speed, u, w (m/s), density (kg/m^3)."""
+    p = model.particles
+    return {"pressure": model.pressure, "speed": lambda: np.hypot(p.u, p.w), "u": lambda: p.u,
+            "w": lambda: p.w, "density": lambda: p.rho}[name]()
+
+
+def scatter_particles(ax, x, z, values, kind, spacing: float, vmax: float, xrange: float,
+                      zrange: float, vmin: float = 0.0, cmap: str = "jet"):
+    """Walls in grey, fluid coloured by ``values`` on [vmin, vmax]; markers sized so that a
     particle covers about one spacing of an axes spanning xrange x zrange.  Returns the mappable."""
     fl = kind == FLUID
     size = marker_size(ax, spacing, xrange, zrange)
     ax.scatter(x[~fl], z[~fl], s=size, c="0.55", marker="s", linewidths=0)
-    return ax.scatter(x[fl], z[fl], s=size, c=pres[fl], cmap="jet", vmin=0.0, vmax=vmax,
+    return ax.scatter(x[fl], z[fl], s=size, c=values[fl], cmap=cmap, vmin=vmin, vmax=vmax,
                       linewidths=0)
 
 
-def plot_particles(ax, model, vmax: float | None = None, title: str | None = None):
-    """Scatter of the model's particles coloured by pressure (Pa); walls in grey."""
+def _limits(values, fl, field: str, vmax):
+    if vmax is not None:
+        return (0.0 if field in ("pressure", "speed") else -vmax), vmax
+    v = values[fl] if fl.any() else np.zeros(1)
+    if field == "density":
+        return float(np.percentile(v, 1)), float(np.percentile(v, 99)) + 1e-9
+    if field in ("u", "w"):
+        a = max(float(np.percentile(np.abs(v), 99)), 1e-6)
+        return -a, a
+    return 0.0, max(float(np.percentile(v, 99)), 1e-6)
+
+
+def plot_particles(ax, model, vmax: float | None = None, title: str | None = None,
+                   field: str = "pressure", geometry=None):
+    """Scatter of the model's particles coloured by ``field``; walls in grey; the structures'
+    outlines when ``geometry`` is given."""
     p = model.particles
     fl = p.kind == FLUID
-    pres = model.pressure()
-    vmax = vmax if vmax is not None else max(float(np.percentile(pres[fl], 99)) if fl.any() else 1.0, 1.0)
-    sc = scatter_particles(ax, p.x, p.z, pres, p.kind, model.spacing, vmax, float(np.ptp(p.x)),
-                           float(np.ptp(p.z)))
+    vals = particle_field(model, field)
+    lo, hi = _limits(vals, fl, field, vmax)
+    cmap = "RdBu_r" if field in ("u", "w") else "jet"
+    sc = scatter_particles(ax, p.x, p.z, vals, p.kind, model.spacing, hi, float(np.ptp(p.x)),
+                           float(np.ptp(p.z)), vmin=lo, cmap=cmap)
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("z (m)")
@@ -102,12 +133,13 @@ def plot_particles(ax, model, vmax: float | None = None, title: str | None = Non
 
 
 @dataclass
-class PressureImageWriter:
-    """PNG ``<prefix>_t<time>.png`` of particles coloured by pressure (Pa)."""
+class ImageWriter:
+    """PNG ``<field>_t<time>.png`` of the particles coloured by a field (pressure by default)."""
 
     folder: Path
-    prefix: str = "pressure"
+    colour_by: str = "pressure"
     vmax: float | None = None
+    geometry: object = None
     files: list = field(default_factory=list)
 
     def __call__(self, sim) -> None:
@@ -115,13 +147,19 @@ class PressureImageWriter:
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         m = sim.model
-        fig, ax = plt.subplots(figsize=(8, 4.5), dpi=110)
-        sc = plot_particles(ax, m, self.vmax)
-        fig.colorbar(sc, ax=ax, label="pressure (Pa)", shrink=0.8)
+        xr = float(np.ptp(m.particles.x)) or 1.0
+        zr = float(np.ptp(m.particles.z)) or 1.0
+        w = 10.0
+        hgt = min(max(2.5, w * zr / xr + 1.2), 8.0)
+        fig, ax = plt.subplots(figsize=(w, hgt), dpi=110)
+        sc = plot_particles(ax, m, self.vmax, field=self.colour_by, geometry=self.geometry)
+        fig.colorbar(sc, ax=ax, label=FIELD_LABELS[self.colour_by], shrink=0.8)
         fig.tight_layout()
-        path = Path(self.folder) / f"{self.prefix}_t{m.time:07.3f}.png"
-        fig.savefig(path)
+        path = Path(self.folder) / f"{self.colour_by}_t{m.time:07.3f}.png"
+        tmp = path.with_suffix(".tmp.png")
+        fig.savefig(tmp)
         plt.close(fig)
+        os.replace(tmp, path)
         self.files.append(path)
 
 

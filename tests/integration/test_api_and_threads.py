@@ -8,7 +8,7 @@ import textwrap
 import numpy as np
 import pytest
 
-from coastsph import DamBreakCase, Simulation, build_dambreak
+from coastsph import Simulation, build, load_case
 from coastsph.errors import BlowUpError
 from coastsph.geometry import fluid_block, piston, tank
 from coastsph.model import Domain, Model
@@ -19,7 +19,7 @@ from coastsph.schedules import IterationInterval, SpecifiedTimes, TimeInterval
 
 
 def test_api_few_lines():
-    model = build_dambreak(DamBreakCase(spacing=0.05, end_time=0.05))
+    model = build(load_case("dambreak", ["spacing=0.05", "end_time=0.05"])).model
     sim = Simulation(model, stop_time=0.05)
     sim.run()
     assert abs(model.time - 0.05) < 1e-12 and model.iteration == len(sim.dt_history)
@@ -27,7 +27,7 @@ def test_api_few_lines():
 
 
 def test_schedules_hit_output_times_exactly():
-    model = build_dambreak(DamBreakCase(spacing=0.05, end_time=0.05))
+    model = build(load_case("dambreak", ["spacing=0.05", "end_time=0.05"])).model
     sim = Simulation(model, stop_time=0.05)
     seen = []
     sim.add_callback(lambda s: seen.append(s.model.time), TimeInterval(0.0123), "t")
@@ -78,7 +78,7 @@ def test_sinusoidal_paddle_state():
 
 
 def test_blow_up_is_detected_with_particle_and_step():
-    model = build_dambreak(DamBreakCase(spacing=0.05, end_time=0.05))
+    model = build(load_case("dambreak", ["spacing=0.05", "end_time=0.05"])).model
     sim = Simulation(model, stop_time=0.05, check_every=1)
     sim.run()
     fl = np.nonzero(model.particles.kind == FLUID)[0]
@@ -92,8 +92,8 @@ def test_blow_up_is_detected_with_particle_and_step():
 
 SCRIPT = textwrap.dedent("""
     import numpy as np, sys
-    from coastsph import DamBreakCase, Simulation, build_dambreak
-    m = build_dambreak(DamBreakCase(spacing=0.04, end_time=0.05, physics={"sps_lagged": %s}))
+    from coastsph import Simulation, build, load_case
+    m = build(load_case("dambreak", ["spacing=0.04", "physics.sps_lagged=%s"])).model
     Simulation(m, stop_time=0.05).run()
     p = m.particles
     o = np.lexsort((p.zref, p.xref))  # stable identity: rest position
@@ -107,7 +107,7 @@ def test_same_result_for_one_and_two_threads(tmp_path, lagged):
     for nt in (1, 2):
         env = dict(os.environ, NUMBA_NUM_THREADS=str(nt))
         f = tmp_path / f"out{nt}.npy"
-        r = subprocess.run([sys.executable, "-c", SCRIPT % lagged, str(f)], env=env,
+        r = subprocess.run([sys.executable, "-c", SCRIPT % str(lagged).lower(), str(f)], env=env,
                            capture_output=True, text=True, timeout=600)
         assert r.returncode == 0, r.stderr
         res.append(np.load(f))

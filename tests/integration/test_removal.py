@@ -3,13 +3,13 @@
 import numpy as np
 import pytest
 
-from coastsph import DamBreakCase, Simulation, build_dambreak
+from coastsph import Simulation, build, load_case
 from coastsph.errors import BlowUpError
 from coastsph.particles import FLUID
 
 
 def test_escaping_fluid_is_removed_and_counted():
-    m = build_dambreak(DamBreakCase(spacing=0.05, end_time=0.01))
+    m = build(load_case("dambreak", ["spacing=0.05", "end_time=0.01"])).model
     sim = Simulation(m, stop_time=0.01)
     n_fluid = m.particles.count(FLUID)
     i = int(np.nonzero(m.particles.kind == FLUID)[0][-1])
@@ -20,7 +20,7 @@ def test_escaping_fluid_is_removed_and_counted():
 
 
 def test_unphysically_fast_escape_is_a_blow_up():
-    m = build_dambreak(DamBreakCase(spacing=0.05, end_time=0.01))
+    m = build(load_case("dambreak", ["spacing=0.05", "end_time=0.01"])).model
     sim = Simulation(m, stop_time=0.01)
     i = int(np.nonzero(m.particles.kind == FLUID)[0][-1])
     m.particles.x[i] = m.domain.xmax + 0.1

@@ -16,7 +16,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from coastsph import DamBreakCase, run_dambreak
+from coastsph import load_case
+from coastsph.runner import run_case
 
 DATA = Path(__file__).parents[1] / "data" / "dam_break"
 G = 9.81
@@ -48,11 +49,12 @@ def _best_delay(front, data):
 @pytest.fixture(scope="module")
 def fronts():
     out = {}
-    for key, phys in (("mls", {"density_filter": "mls"}), ("none", {"density_filter": "none"}),
-                      ("fresh_sps", {"density_filter": "mls", "sps_lagged": False})):
-        case = DamBreakCase(spacing=0.04, end_time=0.7, output_every=0.01, image_times=[],
-                            physics=phys)
-        out[key] = run_dambreak(case).front
+    for key, phys in (("mls", ['physics.density_filter="mls"']),
+                      ("none", ['physics.density_filter="none"']),
+                      ("fresh_sps", ['physics.density_filter="mls"', "physics.sps_lagged=false"])):
+        case = load_case("dambreak", ["spacing=0.04", "end_time=0.7", "output.probes={every=0.01}",
+                                      "output.images={}", "output.vtk={}"] + phys)
+        out[key] = run_case(case).probes.series("front")
     return out
 
 

@@ -1,1 +1,1 @@
-"""Built-in cases."""
+"""Built-in cases: one documented TOML file each (``coastsph cases`` lists them)."""

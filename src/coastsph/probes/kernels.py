@@ -1,0 +1,89 @@
+"""Compiled loops shared by the probes (particles sorted by cell; see :class:`ProbeContext`)."""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit, prange
+
+from ..kernels import wendland_fac, wendland_w
+from ..neighbours import stencil
+from ..terms.pressure import pressure_pair
+from ..terms.viscosity import laminar_pair
+
+
+@njit(parallel=True, cache=True)
+def interpolate_fluid(px, pz, x, z, rho, mass, kind, p, u, w, cell_start, xmin, zmin, cell, ncx,
+                      ncz, h, alpha):
+    """At each point (px, pz): S = sum_b V_b W (the fluid volume fraction, V_b = m_b/rho_b) and
+    the sums sum_b V_b W f_b for f = p, u, w, over fluid particles b only."""
+    n = px.shape[0]
+    out = np.zeros((n, 4))
+    inv = 1.0 / cell
+    r2max = 4.0 * h * h
+    for i in prange(n):
+        cz0, cz1, cx0, cx1 = stencil(px[i], pz[i], xmin, zmin, inv, ncx, ncz)
+        s0 = 0.0
+        s1 = 0.0
+        s2 = 0.0
+        s3 = 0.0
+        for cz in range(cz0, cz1):
+            row = cz * ncx
+            for b in range(cell_start[row + cx0], cell_start[row + cx1]):
+                if kind[b] != 0:
+                    continue
+                dx = px[i] - x[b]
+                dz = pz[i] - z[b]
+                r2 = dx * dx + dz * dz
+                if r2 >= r2max:
+                    continue
+                vw = mass[b] / rho[b] * wendland_w(np.sqrt(r2), h, alpha)
+                s0 += vw
+                s1 += vw * p[b]
+                s2 += vw * u[b]
+                s3 += vw * w[b]
+        out[i, 0] = s0
+        out[i, 1] = s1
+        out[i, 2] = s2
+        out[i, 3] = s3
+    return out
+
+
+@njit(parallel=True, cache=True)
+def boundary_forces(x, z, u, w, rho, p, mass, kind, group, gid, cell_start, xmin, zmin, cell, ncx,
+                    ncz, h, alpha, nu0, eta2):
+    """Per particle of boundary group ``gid``: the force (N/m) the fluid exerts on it, the
+    reaction to the pressure (Eq. 5) and laminar viscous (Eq. 6) pair forces on each fluid
+    neighbour a, f_b = -sum_a m_a (dv_a/dt from b).  Returned per particle (n, 2); summing them
+    in order keeps the total independent of the thread count."""
+    n = x.shape[0]
+    out = np.zeros((n, 2))
+    inv = 1.0 / cell
+    r2max = 4.0 * h * h
+    for b in prange(n):
+        if kind[b] == 0 or group[b] != gid:
+            continue
+        cz0, cz1, cx0, cx1 = stencil(x[b], z[b], xmin, zmin, inv, ncx, ncz)
+        fx = 0.0
+        fz = 0.0
+        pb = p[b] / (rho[b] * rho[b])
+        for cz in range(cz0, cz1):
+            row = cz * ncx
+            for a in range(cell_start[row + cx0], cell_start[row + cx1]):
+                if kind[a] != 0:
+                    continue
+                dx = x[a] - x[b]
+                dz = z[a] - z[b]
+                r2 = dx * dx + dz * dz
+                if r2 >= r2max or r2 == 0.0:
+                    continue
+                fac = wendland_fac(np.sqrt(r2), h, alpha)
+                # acceleration of a due to b: s_p grad_a W + s_v (v_a - v_b)
+                sp = pressure_pair(mass[b], p[a] / (rho[a] * rho[a]), pb)
+                sv = laminar_pair(mass[b], nu0, 1.0 / (rho[a] + rho[b]), r2 * fac, 1.0 / (r2 + eta2))
+                ax = sp * fac * dx + sv * (u[a] - u[b])
+                az = sp * fac * dz + sv * (w[a] - w[b])
+                fx -= mass[a] * ax
+                fz -= mass[a] * az
+        out[b, 0] = fx
+        out[b, 1] = fz
+    return out

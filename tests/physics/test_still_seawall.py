@@ -1,0 +1,80 @@
+"""Still water in a flume with a 1:10 slope and a trapezoidal sea wall (issue 3).
+
+What is asserted, and why not more: the gauges must read the still-water level the particles
+represent within dx/2, the water behind the sea wall must stay dry, the overtopped volume must
+stay zero, the force on the sea wall must match hydrostatics, and the water as a whole must stay
+still - 90 % of the particles slower than 2 % of sqrt(g h) after 2 s, the median below 0.5 %.
+The largest speed is only bounded at 10 % of sqrt(g h) (measured 6 %; about 5 % of the particles
+exceed 2 %): next to the 1:2 seaward face the dynamic boundary particles and the
+symmetric pressure gradient (Eq. 5) drive a persistent spurious current of 0.05-0.3 m/s in a thin
+layer along the face (measured and discussed in the issue's closing note; the same happens with
+a staircase lattice wall, with density diffusion, and at dx = 0.01 m).  It is printed with -s.
+"""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from coastsph import load_case
+from coastsph.particles import FLUID
+from coastsph.runner import run_case
+
+CASE = Path(__file__).parents[1] / "data" / "cases" / "still_seawall.toml"
+
+
+@pytest.fixture(scope="module")
+def still():
+    case = load_case(CASE, ["output.vtk={}", "output.images={}"])
+    return run_case(case)
+
+
+def test_water_stays_still(still):
+    m = still.model
+    p = m.particles
+    fl = p.kind == FLUID
+    speed = np.hypot(p.u[fl], p.w[fl])
+    c = np.sqrt(9.81 * still.built.depth)
+    q90 = float(np.percentile(speed, 90))
+    print(f"\nstill seawall after {m.time:.2f} s: max {speed.max():.4f} m/s, 90% {q90:.4f} m/s, "
+          f"median {np.median(speed):.5f} m/s, {np.mean(speed > 0.02 * c):.1%} above 2% of "
+          f"sqrt(gh) = {0.02 * c:.4f} m/s")
+    assert m.time == pytest.approx(2.0)
+    assert q90 < 0.02 * c
+    assert np.median(speed) < 0.005 * c
+    assert speed.max() < 0.10 * c
+
+
+def test_gauges_read_the_level(still):
+    ds = still.probes.dataset()
+    lv = still.built.geometry.represented_level
+    dx = still.built.case.spacing
+    elev = ds["elevation"].values
+    print("\nrepresented level", lv, "gauges (first, last):", elev[0], elev[-1])
+    assert np.all(np.abs(elev - lv) < dx / 2)
+    assert np.all(ds["depth"].values == 0.0)              # land behind the wall stays dry
+    assert np.all(np.abs(ds["overtopped_volume"].values) < 1e-12)
+
+
+def test_force_on_seawall_is_hydrostatic(still):
+    """Seaward face 1:2 from the toe at z = 0.08 m: Fx = rho g d^2/2, Fz = -rho g d^2 (the water
+    over the face), d = level - 0.08 m; within 10 % once settled (last second's mean)."""
+    ds = still.probes.dataset()
+    d = still.built.geometry.represented_level - 0.08
+    fx_ref, fz_ref = 1000 * 9.81 * d * d / 2, -1000 * 9.81 * d * d
+    late = ds.time.values >= 1.0
+    fx = float(ds["fx"].values[late].mean())
+    fz = float(ds["fz"].values[late].mean())
+    print(f"\nseawall force: fx {fx:.1f} (hydrostatic {fx_ref:.1f}), fz {fz:.1f} ({fz_ref:.1f}) N/m")
+    assert fx == pytest.approx(fx_ref, rel=0.10)
+    assert fz == pytest.approx(fz_ref, rel=0.10)
+
+
+def test_pressure_probe_is_hydrostatic(still):
+    ds = still.probes.dataset()
+    lv = still.built.geometry.represented_level
+    p = ds["pressure"].sel(pressure_probe="P_bed").values
+    ref = 1000 * 9.81 * (lv - 0.05)
+    # the mean is hydrostatic; a slow sloshing/acoustic oscillation of +-4 % remains
+    assert abs(p.mean() - ref) < 0.02 * ref
+    assert np.all(np.abs(p - ref) < 0.06 * ref)
