@@ -1,0 +1,142 @@
+"""Probes against states with known answers (issue 3)."""
+
+import numpy as np
+import pytest
+
+from coastsph import build
+from coastsph.casefile import validate_case
+from coastsph.particles import FLUID
+from coastsph.probes import ProbeContext, ProbeRecorder, make_probes
+from coastsph.probes.structures import landward_volume
+
+RHO, G = 1000.0, 9.81
+
+
+def flat_case(**over):
+    d = {"name": "flat", "spacing": 0.02, "flume": {"length": 1.0, "height": 0.6},
+         "water": {"level": 0.3, "settle_time": 0.0},
+         "probes": [{"type": "surface", "name": "WG", "x": 0.41},
+                    {"type": "pressure", "name": "P", "x": 0.5, "z": 0.1},
+                    {"type": "pressure", "name": "Pdry", "x": 0.5, "z": 0.5},
+                    {"type": "velocity", "name": "V", "x": 0.5, "z": 0.15},
+                    {"type": "overtopping", "name": "Q", "x": 0.8},
+                    {"type": "force", "name": "F", "structure": "box"},
+                    {"type": "inundation", "name": "D", "x": 0.9}],
+         "structures": [{"type": "polygon", "name": "box",
+                         "points": [[0.6, -0.1], [0.7, -0.1], [0.7, 0.4], [0.6, 0.4]]}],
+         "water_fill": None}
+    d.pop("water_fill")
+    d.update(over)
+    return validate_case(d)
+
+
+@pytest.fixture(scope="module")
+def built():
+    return build(flat_case(), settle=False)
+
+
+def sample(built):
+    ctx = ProbeContext(built.model, built.geometry)
+    return {p.name: p.sample(ctx) for p in make_probes(built)}
+
+
+def test_hydrostatic_state_reads_level_pressure_and_force(built):
+    s = sample(built)
+    lv = built.geometry.represented_level
+    assert lv == pytest.approx(0.3)
+    assert s["WG"][0] == pytest.approx(lv, abs=0.1 * 0.02)           # elevation
+    assert s["WG"][1] == pytest.approx(0.0, abs=0.1 * 0.02)          # eta
+    assert s["P"][0] == pytest.approx(RHO * G * (lv - 0.1), rel=0.01)
+    assert s["Pdry"][0] == 0.0
+    assert s["V"] == (0.0, 0.0)
+    # the box rises above the level, so the pool behind it stays dry (fill = "connected"): the
+    # water pushes only on its left face, Fx = +rho g d^2 / 2, and nothing vertical
+    fx, fz = s["F"]
+    assert fx == pytest.approx(RHO * G * lv ** 2 / 2, rel=0.05)
+    assert abs(fz) < 0.05 * fx
+    assert s["D"] == (0.0,)                                          # dry behind the box
+    assert s["Q"] == (0.0, 0.0)
+
+
+def test_velocity_probe_recovers_a_uniform_field(built):
+    m = built.model
+    p = m.particles
+    fl = p.kind == FLUID
+    u0, w0 = p.u.copy(), p.w.copy()
+    p.u[fl], p.w[fl] = 0.3, -0.1
+    try:
+        v = sample(built)["V"]
+    finally:
+        p.u[:], p.w[:] = u0, w0
+    assert v == pytest.approx((0.3, -0.1), rel=1e-12)
+
+
+def test_overtopping_counts_water_moved_past_the_section_and_removed_water(built):
+    m = built.model
+    rec = ProbeRecorder(make_probes(built), built)
+    p = m.particles
+    fl = np.nonzero(p.kind == FLUID)[0][:5]
+    vol = float(np.sum(p.mass[fl] / p.rho[fl]))
+    x0 = p.x[fl].copy()
+    v0 = landward_volume(m, 0.8)
+    try:
+        p.x[fl] = 0.85                       # five particles carried over the box
+        assert landward_volume(m, 0.8) - v0 == pytest.approx(vol)
+        m.removed_x.append(np.array([0.95, 0.2]))      # and two gone out of the domain
+        m.removed_volume.append(np.array([4e-4, 4e-4]))
+        assert landward_volume(m, 0.8) - v0 == pytest.approx(vol + 4e-4)
+    finally:
+        p.x[fl] = x0
+        m.removed_x.clear()
+        m.removed_volume.clear()
+    assert rec.probes[4].v0 == pytest.approx(v0)
+
+
+def test_dataset_layout_units_and_csv(built, tmp_path):
+    class Sim:
+        model = built.model
+    rec = ProbeRecorder(make_probes(built), built, tmp_path)
+    rec(Sim)
+    rec.write_netcdf()
+    import xarray as xr
+    with xr.open_dataset(tmp_path / "probes.nc") as ds:
+        assert set(ds["surface_gauge"].values) == {"WG"}
+        assert list(ds["pressure_probe"].values) == ["P", "Pdry"]
+        assert ds["pressure"].dims == ("time", "pressure_probe")
+        assert ds["pressure"].attrs["units"] == "Pa" and "sum_b V_b W p_b" in ds["pressure"].attrs["method"]
+        assert ds["fx"].attrs["units"] == "N/m" and ds["overtopped_volume"].attrs["units"] == "m^3/m"
+        assert float(ds["surface_gauge_x"][0]) == 0.41 and ds["removed_particles"].dims == ("time",)
+    lines = (tmp_path / "probes.csv").read_text().splitlines()
+    assert lines[0].split(",")[:3] == ["time_s", "WG.elevation_m", "WG.eta_m"] and len(lines) == 2
+
+
+def test_front_of_the_dam_break_column():
+    from coastsph import load_case
+    b = build(load_case("dambreak", ["spacing=0.05"]))
+    ctx = ProbeContext(b.model, b.geometry)
+    front = [p for p in make_probes(b) if p.name == "front"][0]
+    assert front.sample(ctx) == (pytest.approx(0.975),)
+
+
+def test_density_diffusion_leaves_hydrostatics_alone_and_smooths_a_bump():
+    """The delta-SPH option (not the paper's model): with the Fourtakas hydrostatic correction a
+    hydrostatic column is not diffused; a density bump is."""
+    from coastsph.model import Model
+    out = {}
+    for delta in (0.0, 0.1):
+        c = flat_case(physics={"density_diffusion": delta})
+        m = build(c, settle=False).model
+        m._sort(m.half)
+        p = m.particles
+        fl = np.nonzero(p.kind == FLUID)[0]
+        inner = fl[(p.x[fl] > 0.1) & (p.x[fl] < 0.5) & (p.z[fl] > 0.06) & (p.z[fl] < 0.24)]
+        d_hyd = m.compute_forces(p).drho[inner].copy()
+        k = inner[np.argmin(np.hypot(p.x[inner] - 0.3, p.z[inner] - 0.15))]
+        p.rho[k] += 1.0
+        d_bump = m.compute_forces(p).drho[k]
+        out[delta] = (d_hyd, d_bump)
+    # kg/m^3/s: what remains is the curvature of the Tait profile that the first-order hydrostatic
+    # correction leaves, delta h c0 d2rho/dz2 = -0.08 (see terms/density_diffusion.py)
+    assert np.max(np.abs(out[0.1][0] - out[0.0][0])) < 0.1
+    assert out[0.0][1] == pytest.approx(0.0, abs=1e-9)            # at rest: no continuity change
+    assert out[0.1][1] < -10.0                                    # the bump diffuses away
