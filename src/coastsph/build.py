@@ -52,7 +52,20 @@ def build(case: Case, check: bool = True, settle: bool = True) -> Built:
     margin = (ph.boundary_layers + 2) * dx
     zb = float(geo.ground_z.min())
     dom = Domain(-margin, L + margin, zb - margin, H + (H - zb))
-    model = Model(p, ph, dx, depth, dom, time_params=case.time)
+    motions = {}
+    if case.wavemaker is not None:
+        from .geometry import PADDLE_GROUP, bed_z, paddle_x
+        from .wavemakers import make_wavemaker
+        xp = paddle_x(case)
+        zb0 = float(bed_z(case, xp))
+        lv = geo.represented_level
+        wm = make_wavemaker(case.wavemaker, lv - zb0, lv, dx, xp, zb0, ph.gravity)
+        wm.face0 = xp
+        motions[PADDLE_GROUP] = wm
+    model = Model(p, ph, dx, depth, dom, motions=motions, time_params=case.time)
+    if case.damping:
+        from .absorption import Damping
+        model.dampers = [Damping(z.x0, z.x1, z.rate) for z in case.damping]
     built = Built(case, geo, model, depth)
     if settle:
         from .settle import settle as relax

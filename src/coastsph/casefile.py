@@ -112,6 +112,9 @@ def apply_override(data: dict, assignment: str) -> None:
 
 
 def _resolve_paths(data: dict, base: Path) -> None:
+    wm = data.get("wavemaker")
+    if isinstance(wm, dict) and isinstance(wm.get("file"), str):
+        wm["file"] = str((base / wm["file"]).resolve())
     for p in data.get("probes", []) if isinstance(data.get("probes"), list) else []:
         if isinstance(p, dict) and isinstance(p.get("data"), str):
             p["data"] = str((base / p["data"]).resolve())

@@ -128,13 +128,13 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
                 cz0, cz1, cx0, cx1 = stencil(xa, za, xmin, zmin, inv, ncx, ncz)
                 dr = 0.0
                 if kind[a] != FLUID:
-                    # dynamic boundary particle: density from Eq. 12 only; fixed-fixed pairs
-                    # have u_ab = 0 and are skipped
-                    moving_a = kind[a] == MOVING
+                    # dynamic boundary particle: density from Eq. 12 with its fluid neighbours
+                    # only (boundary-boundary pairs are skipped, so a paddle sliding over the bed
+                    # does not compress itself)
                     for cz in range(cz0, cz1):
                         row = cz * ncx
                         for b in range(cell_start[row + cx0], cell_start[row + cx1]):
-                            if not moving_a and kind[b] == FIXED:
+                            if kind[b] != FLUID:
                                 continue
                             dx = xa - x[b]
                             dz = za - z[b]

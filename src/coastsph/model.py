@@ -148,6 +148,7 @@ class Model:
         self.dt_limits = (math.inf, math.inf, math.inf)
         self.filter_applications = 0
         self.removed = 0
+        self.dampers: list = []          # damping zones (coastsph.absorption), applied after each step
         self.removed_x: list = []        # x (m) of removed fluid, one array per removal
         self.removed_volume: list = []   # their volumes per metre width (m^3/m)
         self._apply_motions(self.particles, self.time)
@@ -255,6 +256,11 @@ class Model:
                  ph.rho0, p.x, p.z, p.u, p.w, p.rho)
         self.time += dt
         self.iteration += 1
+        for d in self.dampers:
+            d.apply(p, dt)
+        for mo in self.motions.values():
+            if hasattr(mo, "after_step"):
+                mo.after_step(self, dt, mo.face0 + mo.displacement(self.time))
         self._apply_motions(p, self.time)
         dtf, dtcv = timestep_limits(F.ax, F.az, F.visc_max, half.rho, half.kind, self.h, self.c0,
                                     ph.rho0, ph.gamma)

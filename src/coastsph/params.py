@@ -185,6 +185,55 @@ class WaterConfig(StrictModel):
         "is still water and no water block, else 0", ge=0, le=100)
 
 
+class WaveMakerConfig(StrictModel):
+    """A paddle of moving boundary particles at the seaward end (it replaces the left wall)."""
+
+    type: Literal["piston", "flap"] = _f("piston", "-", "piston (rigid, horizontal) or flap (hinged at the bed)")
+    wave: Literal["solitary", "regular", "file"] = _f(
+        "regular", "-", "solitary (Eq. 17-18), regular (Biesel, first or second order) or a paddle "
+        "signal from 'file'")
+    height: float | None = _f(None, "m", "target wave height H (H0 for a solitary wave)", gt=0)
+    period: float | None = _f(None, "s", "wave period T (regular waves)", gt=0)
+    ramp_periods: float = _f(2.0, "periods", "smooth start over this many periods (regular waves)", ge=0)
+    order: Literal[1, 2] = _f(1, "-", "2 adds Madsen's (1971) second-order correction (piston, regular)")
+    file: str | None = _f(None, "-", "paddle signal: two columns, time (s) and displacement (m, at "
+                          "the still-water level for a flap), relative to the case file")
+    x: float | None = _f(None, "m", "rest position of the paddle face; omitted: the smallest "
+                         "multiple of the spacing that keeps the paddle inside the flume", ge=0)
+    start_time: float = _f(0.0, "s", "the paddle is at rest until this time", ge=0)
+    active_absorption: bool = _f(False, "-", "absorb waves returning to the paddle (piston, regular "
+                                 "waves): U_c = sqrt(g/h) (eta_target - eta_measured)")
+
+    @model_validator(mode="after")
+    def _needs(self):
+        if self.wave in ("solitary", "regular") and self.height is None:
+            raise ValueError(f"height: a {self.wave} wave needs a height")
+        if self.wave == "regular" and self.period is None:
+            raise ValueError("period: a regular wave needs a period")
+        if self.wave == "file" and not self.file:
+            raise ValueError("file: wave = 'file' needs a file")
+        if self.active_absorption and (self.wave != "regular" or self.type != "piston"):
+            raise ValueError("active_absorption: only for a piston making regular waves")
+        if self.order == 2 and (self.wave != "regular" or self.type != "piston"):
+            raise ValueError("order = 2: only for a piston making regular waves")
+        return self
+
+
+class DampingZone(StrictModel):
+    """A zone where fluid velocities relax towards zero: v *= exp(-rate s^2 dt), s = (x - x0) /
+    (x1 - x0) rising smoothly from 0 at x0 to 1 at x1 (a numerical beach)."""
+
+    x0: float = _f(..., "m", "start of the zone (no damping here)")
+    x1: float = _f(..., "m", "end of the zone (full damping), x1 > x0")
+    rate: float = _f(10.0, "1/s", "largest relaxation rate, reached at x1", gt=0)
+
+    @model_validator(mode="after")
+    def _order(self):
+        if not self.x1 > self.x0:
+            raise ValueError(f"x1 = {self.x1} must be larger than x0 = {self.x0}")
+        return self
+
+
 class _Probe(StrictModel):
     name: str = _f(..., "-", "probe name (a NetCDF coordinate value and a CSV column prefix)",
                    min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.+-]+$")
@@ -280,6 +329,9 @@ class Case(StrictModel):
     structures: list[Structure] = _f([], "-", "solid structures [[structures]] (type seawall, "
                                      "breakwater or polygon)")
     water: WaterConfig = Field(default_factory=WaterConfig)
+    wavemaker: WaveMakerConfig | None = _f(None, "-", "[wavemaker]: a paddle at the seaward end "
+                                           "(omitted: none)")
+    damping: list[DampingZone] = _f([], "-", "damping zones [[damping]] (numerical beaches)")
     physics: PhysicsParams = Field(default_factory=PhysicsParams)
     time: TimeParams = Field(default_factory=TimeParams)
     probes: list[Probe] = _f([], "-", "probes [[probes]] (type surface, inundation, pressure, "

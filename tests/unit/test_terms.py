@@ -3,7 +3,7 @@ the equations in the docstrings of terms/*.py.
 
 Pressure (Eq. 5), laminar viscosity (Eq. 6, eta^2 = 0.01 h^2), Monaghan artificial viscosity,
 SPS stress (Eq. 7-9) and its symmetric divergence, XSPH (Eq. 11, fluid neighbours), continuity
-(Eq. 12, all neighbours), gravity -g on az for fluid; boundary particles: ax = az = 0, v = u,
+(Eq. 12, all neighbours of fluid particles, fluid neighbours of boundary particles), gravity -g on az for fluid; boundary particles: ax = az = 0, v = u,
 only drho.
 """
 
@@ -149,7 +149,8 @@ def _reference(arrs, p, v, viscosity, sps, xsph):
             rx, rz, r, gx, gz = pair(a, b)
             grad = np.array([gx, gz])
             uab = np.array([u[a] - u[b], w[a] - w[b]])
-            drho[a] += m[b] * uab @ grad                                        # Eq. 12
+            if fluid[a] or fluid[b]:       # boundary-boundary pairs are skipped
+                drho[a] += m[b] * uab @ grad                                    # Eq. 12
             if not fluid[a]:
                 continue
             udotr = uab @ np.array([rx, rz])
