@@ -30,11 +30,14 @@ def _rss_bytes() -> int:
 def model_bytes(model) -> int:
     """Bytes held in the model's arrays: two particle states, force/work arrays, cell lists."""
     import numpy as np
-    total = 0
+    seen = {}
     for obj in (model.particles, model.half, model.F):
-        total += sum(v.nbytes for v in vars(obj).values() if isinstance(v, np.ndarray))
-    total += sum(a.nbytes for a in model._tau_next) + model._rho_tmp.nbytes + model.cell_start.nbytes
-    return total
+        for v in vars(obj).values():
+            if isinstance(v, np.ndarray):
+                seen[id(v)] = v.nbytes          # arrays shared between states count once
+    for a in (*model._tau_next, model._rho_tmp, model.cell_start):
+        seen[id(a)] = a.nbytes
+    return sum(seen.values())
 
 
 def _case(dx: float, lagged: bool):

@@ -51,7 +51,8 @@ def build(case: Case, check: bool = True, settle: bool = True) -> Built:
     L, H = case.flume.length, case.flume.height
     margin = (ph.boundary_layers + 2) * dx
     zb = float(geo.ground_z.min())
-    dom = Domain(-margin, L + margin, zb - margin, H + (H - zb))
+    # the box particles must stay in: walls plus a quarter of their height for splashes
+    dom = Domain(-margin, L + margin, zb - margin, H + 0.25 * (H - zb) + margin)
     motions = {}
     if case.wavemaker is not None:
         from .geometry import PADDLE_GROUP, bed_z, paddle_x

@@ -32,7 +32,7 @@ from .interaction import (N_PRM, P_ALPHA, P_AVISC, P_C0, P_CIDL2, P_CSDL2, P_EPS
                           P_DD, P_DDH, P_GAMMA, P_H, P_NU0, P_RHO0,
                           build_interaction, timestep_limits)
 from .kernels import wendland_alpha
-from .neighbours import Grid, sort_by_cell
+from .neighbours import CELLS_PER_RADIUS, Grid, sort_by_cell
 from .params import PhysicsParams, TimeParams, sound_speed
 from .particles import FIXED, FLUID, MOVING, Particles
 
@@ -143,7 +143,8 @@ class Model:
                                                              ph.density_diffusion > 0)
         self._lagged = ph.sps and ph.sps_lagged
         d = self.domain
-        self.grid = Grid.covering(d.xmin, d.xmax, d.zmin, d.zmax, (2.0 + SKIN) * self.h)
+        self.grid = Grid.covering(d.xmin, d.xmax, d.zmin, d.zmax,
+                                  (2.0 + SKIN) * self.h / CELLS_PER_RADIUS)
         self._alloc()
         self.dt_limits = (math.inf, math.inf, math.inf)
         self.filter_applications = 0
@@ -159,7 +160,16 @@ class Model:
         self.F = Forces.zeros(n)
         self._tau_next = [np.zeros(n) for _ in range(4)]
         self.half = self.particles.copy()
+        self._share_static()
         self._rho_tmp = np.zeros(n)
+
+    STATIC = ("mass", "kind", "group", "xref", "zref")
+
+    def _share_static(self):
+        """The half-step state shares the fields a step never changes (mass, kind, group, rest
+        positions) with the state: 29 bytes per particle less."""
+        for k in self.STATIC:
+            setattr(self.half, k, getattr(self.particles, k))
 
     @property
     def n(self) -> int:
@@ -174,7 +184,12 @@ class Model:
         if not np.all(order[1:] > order[:-1]):
             p.permute(order)
             for e in extra:
-                e.permute(order)
+                if e is self.half:
+                    for k in ("x", "z", "u", "w", "rho"):
+                        setattr(e, k, np.ascontiguousarray(getattr(e, k)[order]))
+                else:
+                    e.permute(order)
+            self._share_static()
             if self._lagged:
                 F = self.F
                 F.txx, F.txz, F.tzz, F.nut = (np.ascontiguousarray(a[order])

@@ -52,12 +52,19 @@ def cell_of(x, z, xmin, zmin, inv_cell, ncx, ncz):
     return cx, cz
 
 
+CELLS_PER_RADIUS = 1
+
+
 @njit(inline="always", cache=True)
 def stencil(x, z, xmin, zmin, inv_cell, ncx, ncz):
-    """The 3 x 3 cells around (x, z): rows cz0 .. cz1-1, and in each row the cells cx0 .. cx1-1,
-    whose particles are the contiguous range cell_start[row + cx0] .. cell_start[row + cx1]."""
+    """The cells within CELLS_PER_RADIUS of the cell of (x, z): rows cz0 .. cz1-1, and in each
+    row the cells cx0 .. cx1-1, whose particles are the contiguous range
+    cell_start[row + cx0] .. cell_start[row + cx1].  With radius-wide cells (1, the default) that
+    is 3 x 3; finer cells (2 or 3 per radius) check fewer candidate pairs but measured slower
+    (2.9 -> 2.1 and 2.4 M particle-steps/s at 40k), so 1 it is."""
     cx, cz = cell_of(x, z, xmin, zmin, inv_cell, ncx, ncz)
-    return max(cz - 1, 0), min(cz + 2, ncz), max(cx - 1, 0), min(cx + 1, ncx - 1) + 1
+    k = CELLS_PER_RADIUS
+    return max(cz - k, 0), min(cz + k + 1, ncz), max(cx - k, 0), min(cx + k, ncx - 1) + 1
 
 
 @njit(parallel=True, cache=True)
