@@ -111,13 +111,27 @@ def apply_override(data: dict, assignment: str) -> None:
         node[last] = value
 
 
-def _resolve_paths(data: dict, base: Path) -> None:
+def _inside(base: Path, value: str, key: str, trusted: bool = False) -> str:
+    """The absolute path of ``value`` relative to ``base``; a path that leaves the case folder
+    (absolute, or through '..' or a link) is a ConfigError naming the key."""
+    if len(value) > 4096 or "\x00" in value:
+        raise ConfigError(f"{key} = {value[:40]!r}...: not a usable path")
+    root = base.resolve()
+    p = (base / value).resolve()
+    shipped = _builtin_path("dambreak").parent.resolve()      # the package's own data
+    if not trusted and p != root and root not in p.parents and shipped not in p.parents:
+        raise ConfigError(f"{key} = {value!r}: the path leaves the case file's folder {str(root)!r}")
+    return str(p)
+
+
+def _resolve_paths(data: dict, base: Path, trusted: bool = False) -> None:
     wm = data.get("wavemaker")
     if isinstance(wm, dict) and isinstance(wm.get("file"), str):
-        wm["file"] = str((base / wm["file"]).resolve())
-    for p in data.get("probes", []) if isinstance(data.get("probes"), list) else []:
+        wm["file"] = _inside(base, wm["file"], "wavemaker.file", trusted)
+    probes = data.get("probes")
+    for i, p in enumerate(probes if isinstance(probes, list) else []):
         if isinstance(p, dict) and isinstance(p.get("data"), str):
-            p["data"] = str((base / p["data"]).resolve())
+            p["data"] = _inside(base, p["data"], f"probes.{i}.data", trusted)
 
 
 def validate_case(data: dict) -> Case:
@@ -136,12 +150,14 @@ def check_data_files(case: Case) -> None:
             raise ConfigError(f"probes.{i}.data = {p.data!r} ({p.name}): no such file")
 
 
-def load_case(name_or_path: str | Path, overrides: Iterable[str] = ()) -> Case:
-    """Read, override, validate: the resolved :class:`Case`."""
+def load_case(name_or_path: str | Path, overrides: Iterable[str] = (), trusted: bool = False) -> Case:
+    """Read, override, validate: the resolved :class:`Case`.  Data paths must stay inside the
+    case file's folder, unless ``trusted`` (a case.toml that coastsph wrote into a run folder,
+    whose paths are already absolute)."""
     data, base = read_case_file(name_or_path)
     for a in overrides:
         apply_override(data, a)
-    _resolve_paths(data, base)
+    _resolve_paths(data, base, trusted)
     case = validate_case(data)
     check_data_files(case)
     return case

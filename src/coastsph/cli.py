@@ -108,7 +108,9 @@ def plot_geometry(case: str = typer.Argument(..., help=CASE_HELP),
 
 @app.command()
 def run(
-    case: str = typer.Argument(..., help=CASE_HELP),
+    case: Optional[str] = typer.Argument(None, help=CASE_HELP),
+    resume: Optional[Path] = typer.Option(None, "--resume", help="continue the run in this folder "
+                                          "from its newest valid checkpoint"),
     set_: List[str] = typer.Option([], "--set", help=SET_HELP),
     out: Optional[Path] = typer.Option(None, "--out", "-o", help="output folder (default runs/<name>)"),
     end_time: Optional[float] = typer.Option(None, "--end-time", help="= --set end_time=... (s)"),
@@ -123,8 +125,14 @@ def run(
                                      help="run with and without MLS and draw them side by side"),
     progress: bool = typer.Option(True, "--progress/--no-progress", help="show a progress bar"),
 ) -> None:
-    """Run a case: probes.nc/probes.csv, VTK series, PNG snapshots, dt log and summary."""
+    """Run a case: probes.nc/probes.csv, VTK series, PNG snapshots, checkpoints, dt log and
+    summary.  SIGINT/SIGTERM stop it after a checkpoint; --resume RUN_DIR continues it."""
     from .runner import comparison_figure, hydrostatic_scale, run_case
+    if resume is not None:
+        _resume(resume, set_, progress)
+        return
+    if case is None:
+        _fail("case: give a case name or file (or --resume RUN_DIR)")
     sets = list(set_)
     flags = [f for f, v in (("--dx", dx), ("--end-time", end_time), ("--filter-every", filter_every),
                             ("--output-every", output_every), ("--image-times", image_times),
@@ -163,16 +171,47 @@ def run(
             typer.echo(f"wrote {path}")
         else:
             b = _build(c)
-            res = run_case(c, out, progress=progress, built=b)
-            sim = res.simulation
-            typer.echo(f"done: t = {sim.model.time:.4g} s, {sim.model.iteration} steps, "
-                       f"{sim.model.n} particles, wall {sim.wall_time:.1f} s -> {out}")
+            res = run_case(c, out, progress=progress, built=b, handle_signals=True,
+                           report=lambda m: typer.echo(m, err=True))
+            _done(res, out)
     except BlowUpError as e:
         _fail(str(e), 3)
     except ConfigError as e:
         _fail(str(e))
     except OSError as e:
         _fail(f"output folder = {str(out)!r}: {e.strerror or e}")
+
+
+def _done(res, out) -> None:
+    sim = res.simulation
+    if sim.stop_reason == "signal":
+        typer.echo(f"coastsph: interrupted at t = {sim.model.time:.6g} s, step "
+                   f"{sim.model.iteration}; checkpoint written; continue with "
+                   f"'coastsph run --resume {out}'", err=True)
+        raise typer.Exit(130)
+    typer.echo(f"done: t = {sim.model.time:.4g} s, {sim.model.iteration} steps, "
+               f"{sim.model.n} particles, wall {sim.wall_time:.1f} s -> {out}")
+
+
+def _resume(run_dir: Path, sets, progress: bool) -> None:
+    from .casefile import load_case
+    from .runner import run_case
+    if not (run_dir / "case.toml").is_file():
+        _fail(f"--resume {str(run_dir)!r}: not a coastsph run folder (no case.toml)")
+    bad = [s for s in sets if not s.startswith("end_time=")]
+    if bad:
+        _fail(f"--set {bad[0]!r}: a resumed run can only change end_time")
+    try:
+        c = load_case(run_dir / "case.toml", sets, trusted=True)
+        res = run_case(c, run_dir, progress=progress, resume=True, handle_signals=True,
+                       report=lambda m: typer.echo(f"coastsph: {m}", err=True))
+    except ConfigError as e:
+        _fail(str(e))
+    except BlowUpError as e:
+        _fail(str(e), 3)
+    except OSError as e:
+        _fail(f"output folder = {str(run_dir)!r}: {e.strerror or e}")
+    _done(res, run_dir)
 
 
 @app.command()

@@ -19,9 +19,21 @@ def _f(default, unit: str, description: str, **kw):
 
 
 class StrictModel(BaseModel):
-    """Base: unknown keys are errors; numbers must be finite."""
+    """Base: unknown keys are errors; numbers must be finite; a boolean is not a number."""
 
     model_config = ConfigDict(extra="forbid", allow_inf_nan=False, validate_assignment=True)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _no_bool_for_numbers(cls, data):
+        if isinstance(data, dict):
+            for k, v in data.items():
+                f = cls.model_fields.get(k)
+                if isinstance(v, bool) and f is not None:
+                    ann = f.annotation
+                    if ann is not bool and bool not in getattr(ann, "__args__", ()):
+                        raise ValueError(f"{k} = {v}: a number, not a boolean")
+        return data
 
 
 class PhysicsParams(StrictModel):
@@ -65,6 +77,12 @@ class TimeParams(StrictModel):
     cfl: float = _f(0.2, "-", "coefficient of the adaptive time-step conditions (Monaghan 1992)",
                     gt=0, le=1)
     dt_min: float = _f(1.0e-8, "s", "smallest allowed dt; a smaller one is reported as a blow-up", gt=0)
+
+    @model_validator(mode="after")
+    def _dt(self):
+        if self.dt_mode == "fixed" and self.dt < self.dt_min:
+            raise ValueError(f"time.dt = {self.dt} s is below time.dt_min = {self.dt_min} s")
+        return self
 
 
 Point = tuple[float, float]
@@ -306,9 +324,18 @@ class ImagesConfig(ScheduleConfig):
         "pressure", "-", "colour field: pressure (Pa), speed, u, w (m/s) or density (kg/m^3)")
 
 
+class CheckpointConfig(ScheduleConfig):
+    """Checkpoints (checkpoints/ckpt_*.npz) for ``coastsph run --resume``; also written on
+    SIGINT/SIGTERM."""
+
+    keep: int = _f(3, "-", "how many of the newest checkpoints to keep", ge=1, le=1000)
+
+
 class OutputConfig(StrictModel):
     """What a run writes, and when (each a schedule)."""
 
+    checkpoint: CheckpointConfig = _f(CheckpointConfig(every=1.0), "-",
+                                      "checkpoint schedule (and keep = how many)")
     probes: ScheduleConfig = _f(ScheduleConfig(every=0.01), "-",
                                 "probe sampling schedule (probes.nc and probes.csv)")
     vtk: ScheduleConfig = _f(ScheduleConfig(every=0.05), "-", "VTK particle snapshots (vtk/*.vtu + .pvd)")

@@ -15,6 +15,7 @@ from .build import Built, build
 from .params import Case, ScheduleConfig
 from .probes import ProbeRecorder, make_probes
 from .schedules import IterationInterval, SpecifiedTimes, TimeInterval
+from .errors import BlowUpError
 from .simulation import Simulation
 from .writers import ImageWriter, VTKWriter, scatter_particles
 
@@ -53,6 +54,8 @@ def prepare_folder(out: Path) -> Path:
     for sub in ("vtk", "images"):
         if (out / sub).is_dir():
             shutil.rmtree(out / sub)
+    if (out / "checkpoints").is_dir():
+        shutil.rmtree(out / "checkpoints")
     for f in ("probes.csv", "probes.nc", "dt.csv", "summary.json", "case.toml", "run.log"):
         if (out / f).exists():
             (out / f).unlink()
@@ -66,16 +69,43 @@ def hydrostatic_scale(built: Built) -> float:
 
 
 def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: bool = True,
-             built: Built | None = None) -> RunResult:
+             built: Built | None = None, resume: bool = False, handle_signals: bool = False,
+             report=None) -> RunResult:
     """Build and run a case.  With ``out``: probes.nc / probes.csv, VTK series (vtk/*.vtu and
-    particles.pvd), PNG snapshots, dt.csv, summary.json (the run log: code version, dt
-    statistics, wall time, counts), case.toml (the resolved case) and run.log."""
+    particles.pvd), PNG snapshots, checkpoints, dt.csv, summary.json (the run log: code version,
+    dt statistics, wall time, counts), case.toml (the resolved case) and run.log.
+
+    ``resume``: continue the run in ``out`` from its newest valid checkpoint (the outputs then
+    continue with no sample missing or repeated).  ``handle_signals``: SIGINT/SIGTERM stop the run
+    after the current step and write a checkpoint (stop_reason 'signal')."""
+    import signal
     from . import __version__
+    from . import checkpoint as ckpt
     from .casefile import case_to_toml
-    built = built or build(case)
+    report = report or (lambda msg: None)
+    restored = None
+    if resume:
+        found = ckpt.load_latest(Path(out) / "checkpoints", report)
+        if found is None:
+            from .errors import ConfigError
+            raise ConfigError(f"--resume {str(out)!r}: no usable checkpoint in {out}/checkpoints")
+        restored = found
+    built = built or build(case, settle=not resume)
     model = built.model
+    extra = {}
+    if restored is not None:
+        ckpt.restore_model(model, restored[1])
+        extra = json.loads(str(restored[1]["json"]))
+        for gid, st in extra.get("motions", {}).items():
+            mo = model.motions.get(int(gid))
+            if mo is not None and hasattr(mo, "set_state"):
+                mo.set_state(st)
     dt = case.time.dt if case.time.dt_mode == "fixed" else None
-    sim = Simulation(model, stop_time=case.end_time, dt=dt, progress=progress)
+    sim = Simulation(model, stop_time=case.end_time, dt=dt, progress=progress,
+                     keep_previous=out is not None)
+    if restored is not None:
+        sim.dt_history = list(restored[1]["dt_history"])
+        sim.wall_time = float(restored[1]["scalars"][2])
     snapshots: dict = {}
     oc = case.output
 
@@ -84,51 +114,110 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
         p = m.particles
         snapshots[round(m.time, 9)] = (p.x.copy(), p.z.copy(), m.pressure(), p.kind.copy())
 
-    if out is not None:
+    if out is not None and not resume:
         out = prepare_folder(out)
         (out / "case.toml").write_text(case_to_toml(case))
     recorder = ProbeRecorder(make_probes(built), built, out)
+    named = {}
     sched = schedule_of(oc.probes)
     if sched is not None:
         sim.add_callback(recorder, sched, "probes", finalize=recorder.finalize)
+        named["probes"] = (sched, recorder)
     img = schedule_of(oc.images)
     if img is not None:
-        sim.add_callback(grab, schedule_of(oc.images), "snapshots")
+        sim.add_callback(grab, img, "snapshots")
+        named["snapshots"] = (img, None)
+    vtk_writer = None
     if out is not None:
-        if vtk and schedule_of(oc.vtk) is not None:
-            (out / "vtk").mkdir()
-            sim.add_callback(VTKWriter(out / "vtk"), schedule_of(oc.vtk), "vtk")
+        vs = schedule_of(oc.vtk)
+        if vtk and vs is not None:
+            (out / "vtk").mkdir(exist_ok=True)
+            vtk_writer = VTKWriter(out / "vtk")
+            sim.add_callback(vtk_writer, vs, "vtk")
+            named["vtk"] = (vs, vtk_writer)
         if img is not None:
-            (out / "images").mkdir()
+            (out / "images").mkdir(exist_ok=True)
             vmax = hydrostatic_scale(built) if oc.images.field == "pressure" else None
-            sim.add_callback(ImageWriter(out / "images", colour_by=oc.images.field, vmax=vmax,
-                                         geometry=built.geometry), img, "images")
-        log = (out / "run.log").open("w")
-        log.write(f"coastsph {__version__}: case {case.name!r}, {model.n} particles "
-                  f"({model.summary()['fluid']} fluid), spacing {case.spacing} m, h0 = "
-                  f"{built.depth:.4g} m, c0 = {model.c0:.4g} m/s\n")
-        geo = built.geometry
-        if geo.represented_level is not None:
-            log.write(f"still-water level: water.level = {case.water.level} m, represented by the "
-                      f"particles as {geo.represented_level:.6g} m\n")
-        if built.settled.get("steps"):
-            log.write(f"settled before t = 0: {built.settled['steps']} damped steps, residual speed "
-                      f"{built.settled['vmax']:.3g} m/s set to 0\n")
+            iw_sched = schedule_of(oc.images)
+            iw = ImageWriter(out / "images", colour_by=oc.images.field, vmax=vmax,
+                             geometry=built.geometry)
+            sim.add_callback(iw, iw_sched, "images")
+            named["images"] = (iw_sched, iw)
+
+    def state_for_checkpoint():
+        st = {"schedules": {k: v[0].get_state() for k, v in named.items()},
+              "probes": recorder.get_state(),
+              "vtk_entries": vtk_writer.entries if vtk_writer is not None else [],
+              "motions": {str(g): m.get_state() for g, m in model.motions.items()
+                          if hasattr(m, "get_state")},
+              "case": json.loads(case.model_dump_json()), "coastsph_version": __version__}
+        return st
+
+    cs = schedule_of(oc.checkpoint) if out is not None else None
+
+    def write_checkpoint(s):
+        ckpt.write(out / "checkpoints", s, state_for_checkpoint(), keep=oc.checkpoint.keep)
+
+    if cs is not None:
+        sim.add_callback(write_checkpoint, cs, "checkpoint")     # last: after every writer
+        named["checkpoint"] = (cs, None)
+    if restored is not None:
+        for k, (sc, _) in named.items():
+            if k in extra.get("schedules", {}):
+                sc.set_state(extra["schedules"][k])
+        recorder.set_state(extra["probes"])
+        if vtk_writer is not None:
+            vtk_writer.entries = [tuple(e) for e in extra.get("vtk_entries", [])]
+            vtk_writer.write_index()
+    if out is not None:
+        log = (out / "run.log").open("a" if resume else "w")
+        if resume:
+            log.write(f"resumed from {restored[0].name} at t = {model.time:.6g} s, step "
+                      f"{model.iteration}\n")
+        else:
+            log.write(f"coastsph {__version__}: case {case.name!r}, {model.n} particles "
+                      f"({model.summary()['fluid']} fluid), spacing {case.spacing} m, h0 = "
+                      f"{built.depth:.4g} m, c0 = {model.c0:.4g} m/s\n")
+            geo = built.geometry
+            if geo.represented_level is not None:
+                log.write(f"still-water level: water.level = {case.water.level} m, represented by "
+                          f"the particles as {geo.represented_level:.6g} m\n")
+            if built.settled.get("steps"):
+                log.write(f"settled before t = 0: {built.settled['steps']} damped steps, residual "
+                          f"speed {built.settled['vmax']:.3g} m/s set to 0\n")
         log.write(f"{sim!r}\n")
         log.flush()
+    old_handlers = {}
+    if handle_signals:
+        def _stop(signum, frame):
+            sim.stop_requested = True
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            old_handlers[sig] = signal.signal(sig, _stop)
     t0 = time.perf_counter()
     try:
         sim.run()
+        if sim.stop_reason == "signal" and out is not None:
+            write_checkpoint(sim)
+    except BlowUpError as e:
+        if out is not None and sim.previous is not None:
+            # the state just before the failing step, for ParaView; the checkpoints stay as they were
+            w = VTKWriter(out / "vtk", prefix="before_blowup")
+            (out / "vtk").mkdir(exist_ok=True)
+            w.write_particles(sim.previous, model, sim.previous_time)
+            log.write(f"blow-up: {e}; state before it in vtk/before_blowup_00000.vtu\n")
+        raise
     except BaseException as e:
         if out is not None:
             log.write(f"stopped: {type(e).__name__}: {e}\n")
         raise
     finally:
+        for sig, h in old_handlers.items():
+            signal.signal(sig, h)
         if out is not None:
             wall = time.perf_counter() - t0
             _write_logs(sim, out, wall, __version__, case)
             log.write(f"t = {model.time:.6g} s, {model.iteration} steps, wall {wall:.1f} s, "
-                      f"stop: {sim.stop_reason or 'error'}\n")
+                      f"removed particles {model.removed}, stop: {sim.stop_reason or 'error'}\n")
             log.close()
     return RunResult(built, sim, out, recorder, snapshots)
 

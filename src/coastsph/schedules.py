@@ -37,6 +37,12 @@ class TimeInterval:
     def next_time(self, t: float) -> float:
         return (self._k(t) + 1) * self.interval
 
+    def get_state(self):
+        return {"last": self._last}
+
+    def set_state(self, st):
+        self._last = int(st["last"])
+
 
 @dataclass
 class IterationInterval:
@@ -53,6 +59,12 @@ class IterationInterval:
 
     def next_time(self, t: float) -> float:
         return math.inf
+
+    def get_state(self):
+        return {}
+
+    def set_state(self, st):
+        pass
 
 
 @dataclass
@@ -77,3 +89,9 @@ class SpecifiedTimes:
             if i not in self._done and tt > t + EPS_T:
                 return tt
         return math.inf
+
+    def get_state(self):
+        return {"done": sorted(self._done)}
+
+    def set_state(self, st):
+        self._done = set(int(i) for i in st["done"])

@@ -72,6 +72,9 @@ class Simulation:
     dt_history: list[float] = field(default_factory=list)
     stop_reason: str = ""
     wall_time: float = 0.0
+    stop_requested: bool = False     # set by a signal handler: stop after the current step
+    keep_previous: bool = False      # keep a copy of the state before each step (for blow-ups)
+    previous: Any = None
 
     def add_callback(self, func, schedule, name="callback", finalize=None):
         self.callbacks.append(Callback(func, schedule, name, finalize))
@@ -122,6 +125,17 @@ class Simulation:
                f"u = {p.u[i]:.4g} m/s, w = {p.w[i]:.4g} m/s, rho = {p.rho[i]:.6g} kg/m^3")
         raise BlowUpError(msg, m.iteration, m.time, int(i))
 
+    def _remember(self) -> None:
+        p = self.model.particles
+        q = self.previous
+        if q is None or len(q) != len(p):
+            self.previous = p.copy()
+            self.previous_time = self.model.time
+            return
+        for k, v in p.arrays().items():
+            np.copyto(getattr(q, k), v)
+        self.previous_time = self.model.time
+
     def _next_dt(self) -> float:
         m = self.model
         dt = self.dt if self.dt is not None else m.stable_dt()
@@ -163,7 +177,12 @@ class Simulation:
                 if _time.perf_counter() - start >= self.wall_time_limit:
                     self.stop_reason = "wall_time_limit"
                     break
+                if self.stop_requested:
+                    self.stop_reason = "signal"
+                    break
                 dt = self._next_dt()
+                if self.keep_previous:
+                    self._remember()
                 m.step(dt)
                 self.dt_history.append(dt)
                 if self.check_every and m.iteration % self.check_every == 0:

@@ -209,6 +209,12 @@ class ActiveAbsorption(_Paddle):
         X, U = self.target.motion(t)
         return X + self.xc, U + self.uc
 
+    def get_state(self):
+        return {"xc": self.xc, "uc": self.uc}
+
+    def set_state(self, st):
+        self.xc, self.uc = float(st["xc"]), float(st["uc"])
+
     def after_step(self, model, dt: float, face_x: float) -> None:
         p = model.particles
         sel = (p.kind == 0) & (p.x > face_x) & (p.x < face_x + 3.0 * self.spacing)

@@ -40,17 +40,22 @@ class VTKWriter:
         self.folder = Path(self.folder)
 
     def __call__(self, sim) -> None:
+        self.write_particles(sim.model.particles, sim.model, sim.model.time)
+
+    def write_particles(self, p, model, time: float) -> None:
+        """One snapshot of particles ``p`` (the model's, or a saved copy) at ``time``."""
         import meshio
-        m = sim.model
-        p = m.particles
+        from .eos import pressures
         k = len(self.entries)
         name = f"{self.prefix}_{k:05d}.vtu"
         n = len(p)
+        pres = np.empty(n)
+        pressures(p.rho, model.B, model.physics.rho0, model.physics.gamma, pres)
         pts = np.column_stack([p.x, np.zeros(n), p.z])
         data = {
             "velocity": np.column_stack([p.u, np.zeros(n), p.w]),
             "density": np.ascontiguousarray(p.rho),
-            "pressure": m.pressure(),
+            "pressure": pres,
             "kind": p.kind.astype(np.int32),
             "group": p.group.astype(np.int32),
         }
@@ -58,7 +63,7 @@ class VTKWriter:
         meshio.write_points_cells(tmp, pts, [("vertex", np.arange(n).reshape(-1, 1))],
                                   point_data=data, binary=True)
         os.replace(tmp, self.folder / name)
-        self.entries.append((m.time, name))
+        self.entries.append((time, name))
         self.write_index()
 
     def write_index(self) -> None:

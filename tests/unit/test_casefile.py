@@ -81,6 +81,20 @@ MALFORMED = [
     (BASE.replace("[water]\nlevel = 0.3", ""), "water: no water"),
     (BASE + "[[water.blocks]]\nx0 = 0.5\nx1 = 0.2\nz0 = 0\nz1 = 0.2", "water.blocks.0: x1 = 0.2 must be larger"),
     ("name = " + '"' + "x" * 200 + '"', "name = 'xxxx"),
+    (BASE + '[[probes]]\ntype = "surface"\nname = "WG1"\nx = 1.0\ndata = "../../../etc/passwd"',
+     "probes.0.data = '../../../etc/passwd': the path leaves the case file's folder"),
+    (BASE + '[[probes]]\ntype = "surface"\nname = "WG1"\nx = 1.0\ndata = "/etc/passwd"',
+     "the path leaves the case file's folder"),
+    (BASE + '[wavemaker]\nwave = "file"\nfile = "../paddle.txt"', "wavemaker.file = '../paddle.txt': the path leaves"),
+    ("\x00\x01binary", "TOML syntax error"),
+    ("spacing = 0.01\n" + BASE, "TOML syntax error"),        # a key given twice
+    (BASE + "[flume]\nlength = 3", "TOML syntax error"),     # a table given twice
+    (BASE.replace("spacing = 0.02", "spacing = [0.02]"), "spacing: Input should be a valid number"),
+    (BASE.replace("spacing = 0.02", "spacing = true"), "spacing = True: a number, not a boolean"),
+    (BASE + "[physics]\nfilter_every = 2.5", "physics.filter_every = 2.5"),
+    (BASE + "[physics]\nboundary_layers = 100", "physics.boundary_layers = 100"),
+    (BASE + "[output]\ncheckpoint = { every = 0.1, keep = 0 }", "output.checkpoint.keep = 0"),
+    (BASE + "[time]\ndt = 1e-30\ndt_mode = 'fixed'\ndt_min = 1e-8", "time.dt = 1e-30 s is below time.dt_min"),
 ]
 
 
@@ -129,7 +143,7 @@ def test_resolved_case_round_trips(tmp_path):
     c = load_case("dambreak", ["spacing=0.03"])
     f = tmp_path / "c.toml"
     f.write_text(case_to_toml(c))
-    c2 = load_case(f)
+    c2 = load_case(f, trusted=True)           # the resolved data path is absolute
     assert c2 == c
 
 

@@ -83,3 +83,10 @@ class Probe:
 
     def sample(self, ctx: ProbeContext) -> tuple:
         raise NotImplementedError
+
+    def get_state(self) -> dict:
+        """What a checkpoint must keep for this probe to continue exactly (JSON-able)."""
+        return {}
+
+    def set_state(self, st: dict) -> None:
+        pass

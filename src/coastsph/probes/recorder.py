@@ -27,8 +27,31 @@ class ProbeRecorder:
     def __post_init__(self):
         if self.folder is not None:
             self.folder = Path(self.folder)
-            with open(self.csv_path, "w", newline="") as fh:
-                csv.writer(fh).writerow(self.csv_header())
+            self.rewrite_csv()
+
+    def rewrite_csv(self) -> None:
+        """Write probes.csv from the samples held (after a resume: exactly those of the
+        checkpoint, so rows written after it are dropped, none duplicated)."""
+        tmp = self.csv_path.with_suffix(".csv.tmp")
+        with open(tmp, "w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(self.csv_header())
+            for t, row, rem in zip(self.times, self.rows, self.removed):
+                w.writerow([f"{t:.9g}"] + [f"{v:.9g}" for r in row for v in r] + [str(rem)])
+        os.replace(tmp, self.csv_path)
+
+    def get_state(self) -> dict:
+        return {"times": self.times, "rows": [[list(r) for r in row] for row in self.rows],
+                "removed": self.removed, "probes": [p.get_state() for p in self.probes]}
+
+    def set_state(self, st: dict) -> None:
+        self.times = [float(t) for t in st["times"]]
+        self.rows = [[tuple(float(v) for v in r) for r in row] for row in st["rows"]]
+        self.removed = [int(v) for v in st["removed"]]
+        for p, s in zip(self.probes, st["probes"]):
+            p.set_state(s)
+        if self.folder is not None:
+            self.rewrite_csv()
 
     @property
     def csv_path(self) -> Path:
@@ -55,6 +78,7 @@ class ProbeRecorder:
             with open(self.csv_path, "a", newline="") as fh:
                 flat = [f"{m.time:.9g}"] + [f"{v:.9g}" for r in row for v in r] + [str(m.removed)]
                 csv.writer(fh).writerow(flat)
+                fh.flush()
 
     def series(self, name: str, variable: str | None = None) -> np.ndarray:
         """(time, value) columns of one probe's variable (its first by default)."""

@@ -36,6 +36,13 @@ class OvertoppingSection(Probe):
     def coords(self):
         return {"x": (self.config.x, "m")}
 
+    def get_state(self):
+        return {"v0": self.v0, "last": self.last}
+
+    def set_state(self, st):
+        self.v0 = float(st["v0"])
+        self.last = tuple(st["last"]) if st["last"] is not None else None
+
     def sample(self, ctx):
         m = ctx.model
         v = landward_volume(m, self.config.x) - self.v0
