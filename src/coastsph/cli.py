@@ -182,6 +182,41 @@ def run(
         _fail(f"output folder = {str(out)!r}: {e.strerror or e}")
 
 
+@app.command()
+def sweep(case: str = typer.Argument(..., help=CASE_HELP),
+          vary: List[str] = typer.Option([], "--vary", help="key=a:b:n (n values) or key=v1,v2 "
+                                        "(repeatable; the Cartesian product is run)"),
+          out: Optional[Path] = typer.Option(None, "--out", "-o", help="sweep folder (default "
+                                             "runs/sweep_<name>)"),
+          scheduler: Optional[str] = typer.Option(None, "--scheduler", help="address of a running "
+                                                  "Dask scheduler (default: a LocalCluster)"),
+          workers: Optional[int] = typer.Option(None, "--workers", help="LocalCluster workers "
+                                                "(default: cores / threads per worker)"),
+          threads_per_worker: int = typer.Option(1, "--threads-per-worker",
+                                                 help="Numba threads per member"),
+          retry_failed: bool = typer.Option(False, "--retry-failed", help="run failed members again"),
+          ) -> None:
+    """Run a parameter sweep as Dask tasks; gather per-member summaries into sweep.nc."""
+    from rich.console import Console
+    from .sweep import run_sweep
+    c = _load(case, [])
+    out = out or Path("runs") / f"sweep_{c.name}"
+    con = Console(stderr=True)
+
+    def progress(done, running, failed, total):
+        con.print(f"members: {done} done, {running} running, {failed} failed of {total}")
+    try:
+        ds, todo = run_sweep(case, vary, out, scheduler, workers, threads_per_worker, retry_failed,
+                             progress)
+    except ConfigError as e:
+        _fail(str(e))
+    except OSError as e:
+        _fail(f"--out = {str(out)!r}: {e.strerror or e}")
+    st = list(ds["status"].values.ravel())
+    typer.echo(f"sweep: {len(st)} members ({len(todo)} run now): {st.count('done')} done, "
+               f"{st.count('failed')} failed -> {out / 'sweep.nc'}")
+
+
 def _done(res, out) -> None:
     sim = res.simulation
     if sim.stop_reason == "signal":
