@@ -217,6 +217,31 @@ def sweep(case: str = typer.Argument(..., help=CASE_HELP),
                f"{st.count('failed')} failed -> {out / 'sweep.nc'}")
 
 
+@app.command()
+def validate(case: str = typer.Argument(..., help=CASE_HELP),
+             set_: List[str] = typer.Option([], "--set", help=SET_HELP),
+             run_dir: Optional[Path] = typer.Option(None, "--run-dir", help="run folder to use or "
+                                                    "create (default runs/<name>)"),
+             out: Optional[Path] = typer.Option(None, "--out", "-o", help="report folder (default "
+                                                "RUN_DIR/report)"),
+             progress: bool = typer.Option(True, "--progress/--no-progress")) -> None:
+    """Run a case (or reuse a finished run) and write a report against its measured data."""
+    from .validate import validate as do
+    c = _load(case, set_)
+    run_dir = run_dir or Path("runs") / c.name
+    out = out or run_dir / "report"
+    try:
+        rows = do(c, run_dir, out, progress=progress)
+    except BlowUpError as e:
+        _fail(str(e), 3)
+    except (ConfigError, FileNotFoundError) as e:
+        _fail(str(e))
+    for name, var, a in rows:
+        if a is not None:
+            typer.echo(f"{name:10s} {var:10s} A_r = {a.A_r:.3f}  P_d = {a.P_d:.3f}")
+    typer.echo(f"wrote {out / 'report.md'}")
+
+
 def _done(res, out) -> None:
     sim = res.simulation
     if sim.stop_reason == "signal":

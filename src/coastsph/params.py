@@ -342,6 +342,20 @@ class OutputConfig(StrictModel):
     images: ImagesConfig = _f(ImagesConfig(), "-", "PNG snapshots (images/*.png)")
 
 
+class ValidationConfig(StrictModel):
+    """How ``coastsph validate`` compares a run with measurements (the probes' ``data`` files)."""
+
+    align: Literal["none", "crest", "phase"] = _f(
+        "none", "-", "put the data on the run's clock by each probe's data_time_shift ('none'), "
+        "by matching the highest crest at align_probe ('crest'), or by the lag of best correlation "
+        "there ('phase')")
+    align_probe: str | None = _f(None, "-", "the probe whose signal aligns the clocks")
+    snapshot_times: list[float] = _f([], "s", "times (on the data clock) of the report's particle "
+                                     "snapshots and free-surface profiles")
+    window: list[float] | None = _f(None, "s", "[t0, t1] on the data clock compared in the A_r/P_d "
+                                    "table (default: the whole overlap)", min_length=2, max_length=2)
+
+
 class Case(StrictModel):
     """A 2-D flume case: geometry, water, physics, time stepping, probes and outputs."""
 
@@ -364,6 +378,7 @@ class Case(StrictModel):
     probes: list[Probe] = _f([], "-", "probes [[probes]] (type surface, inundation, pressure, "
                              "velocity, overtopping, force, front)")
     output: OutputConfig = Field(default_factory=OutputConfig)
+    validation: ValidationConfig = Field(default_factory=ValidationConfig)
 
     @model_validator(mode="after")
     def _check(self):

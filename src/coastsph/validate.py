@@ -1,0 +1,233 @@
+"""``coastsph validate CASE``: run a case (or reuse a finished run) and write a report folder -
+Markdown and PNG figures - comparing its probes with the measurements named in the case.
+
+Clocks: laboratory series rarely start when the simulation does.  ``validation.align`` chooses
+how the data are put on the run's clock: by each probe's ``data_time_shift`` ('none'), by
+matching the time of the highest crest at ``validation.align_probe`` ('crest', for a solitary
+wave), or by the lag that best correlates the two signals there ('phase', for regular waves).
+The one shift found is applied to every probe; the report states it.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+from .particles import FLUID
+
+
+def _data(p) -> np.ndarray | None:
+    if not p.data:
+        return None
+    d = np.loadtxt(p.data, comments="#", ndmin=2)
+    return np.column_stack([d[:, 0], d[:, 1] * p.data_scale])
+
+
+def _series(ds, probe) -> tuple[np.ndarray, np.ndarray, str, str]:
+    for var in ds.data_vars:
+        if ds[var].ndim == 2 and probe.name in list(ds[ds[var].dims[1]].values):
+            fam = ds[var].dims[1]
+            if probe.type == "surface" and "eta" in ds and fam == "surface_gauge":
+                var = "eta"
+            return ds.time.values, ds[var].sel({fam: probe.name}).values, var, ds[var].attrs.get("units", "")
+    raise KeyError(probe.name)
+
+
+def clock_shift(case, ds) -> tuple[float | None, str]:
+    """Seconds to add to data times to put them on the run's clock, and how it was found."""
+    v = case.validation
+    if v.align == "none" or v.align_probe is None:
+        return None, "each probe's data_time_shift"
+    probe = next(p for p in case.probes if p.name == v.align_probe)
+    d = _data(probe)
+    t, y, _, _ = _series(ds, probe)
+    if v.align == "crest":
+        shift = float(t[np.argmax(y)] - d[np.argmax(d[:, 1]), 0])
+        return shift, f"highest crest at {probe.name} matched"
+    # phase: the lag in [-T, T] (T the data record) of best correlation on a common grid
+    dt = float(np.median(np.diff(t)))
+    best = (-np.inf, 0.0)
+    span = d[-1, 0] - d[0, 0]
+    for lag in np.arange(t[0] - d[0, 0] - span, t[-1] - d[0, 0] + dt, dt):
+        tt = d[:, 0] + lag
+        m = (tt >= t[0]) & (tt <= t[-1])
+        if m.sum() < 0.5 * len(d):
+            continue
+        ys = np.interp(tt[m], t, y)
+        if ys.std() == 0:
+            continue
+        r = float(np.corrcoef(ys, d[m, 1])[0, 1])
+        if r > best[0]:
+            best = (r, float(lag))
+    return best[1], f"lag of best correlation at {probe.name} (r = {best[0]:.3f})"
+
+
+def free_surface(x, z, kind, spacing, x0, x1):
+    """Top of the water (m) in bins of 2 spacings across [x0, x1]."""
+    fl = kind == FLUID
+    edges = np.arange(x0, x1 + 2 * spacing, 2 * spacing)
+    idx = np.digitize(x[fl], edges)
+    top = np.full(edges.size - 1, np.nan)
+    zf = z[fl]
+    for i in range(1, edges.size):
+        s = idx == i
+        if s.any():
+            top[i - 1] = zf[s].max() + 0.5 * spacing
+    return 0.5 * (edges[:-1] + edges[1:]), top
+
+
+def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, progress=False):
+    """Write ``report_dir/report.md`` and its figures; returns the table rows."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import xarray as xr
+    from .plotting import _read_frame, _vtk_frames
+    from .waves import agreement
+    from .writers import scatter_particles
+    run_dir = Path(run_dir)
+    summary = run_dir / "summary.json"
+    finished = summary.is_file() and json.loads(summary.read_text()).get("stop_reason") == "stop_time"
+    if not finished:
+        if not run_if_needed:
+            raise FileNotFoundError(f"{run_dir}: no finished run")
+        from .runner import run_case
+        run_case(case, run_dir, progress=progress)
+    s = json.loads(summary.read_text())
+    report_dir = Path(report_dir)
+    report_dir.mkdir(parents=True, exist_ok=True)
+    rows = []
+    lines = [f"# Validation: {case.name}", "", case.description, "", f"Source: {case.source}", "",
+             "| run | value |", "|---|---|",
+             f"| spacing | {case.spacing} m |", f"| particles | {s['particles']} ({s['fluid']} fluid) |",
+             f"| simulated time | {s['time_s']:.4g} s |", f"| steps | {s['steps']} |",
+             f"| wall time | {s['wall_s']:.0f} s |", f"| coastsph | {s['coastsph_version']} |", ""]
+    with xr.open_dataset(run_dir / "probes.nc") as ds:
+        ds = ds.load()
+    shift, how = clock_shift(case, ds)
+    lines += [f"Clock: data times are shifted by {'each probe' + chr(39) + 's data_time_shift' if shift is None else f'{shift:+.3f} s'} "
+              f"({how}).", ""]
+    with_data = [p for p in case.probes if p.data]
+    if with_data:
+        fig, axes = plt.subplots(len(with_data), 1, figsize=(8, 2.0 * len(with_data) + 0.6),
+                                 squeeze=False, dpi=100)
+        for ax, p in zip(axes[:, 0], with_data):
+            d = _data(p)
+            sh = p.data_time_shift if shift is None else shift
+            td = d[:, 0] + sh
+            t, y, var, units = _series(ds, p)
+            ax.plot(t, y, lw=1.0, label="coastsph")
+            ax.plot(td, d[:, 1], "k.", ms=2.5, label="measured")
+            w = case.validation.window
+            sel = np.ones(td.size, bool) if w is None else (d[:, 0] >= w[0]) & (d[:, 0] <= w[1])
+            try:
+                a = agreement(t, y, td[sel], d[sel, 1])
+                rows.append((p.name, var, a))
+                ax.set_title(f"{p.name}: A_r = {a.A_r:.2f}, P_d = {a.P_d:.2f}", fontsize=8)
+            except ValueError:
+                rows.append((p.name, var, None))
+            ax.set_ylabel(f"{p.name} {var} ({units})", fontsize=8)
+            ax.legend(fontsize=7)
+            ax.set_xlim(max(t[0], td[0]), min(t[-1], td[-1]) if td[-1] > t[0] else t[-1])
+        axes[-1, 0].set_xlabel("t (s), run clock")
+        fig.tight_layout()
+        fig.savefig(report_dir / "gauges.png")
+        plt.close(fig)
+        lines += ["![gauges](gauges.png)", "", "| probe | quantity | A_r | P_d | RMSE | r | samples |",
+                  "|---|---|---|---|---|---|---|"]
+        for name, var, a in rows:
+            if a is None:
+                lines.append(f"| {name} | {var} | - | - | - | - | no overlap |")
+            else:
+                lines.append(f"| {name} | {var} | {a.A_r:.3f} | {a.P_d:.3f} | {a.rmse:.4f} | "
+                             f"{a.correlation:.3f} | {a.n} |")
+        lines.append("")
+    # regular waves: heights, harmonics, reflection and transmission over the last whole periods
+    wm = case.wavemaker
+    if wm is not None and wm.wave == "regular" and "eta" in ds:
+        from .waves import separate, zero_crossing
+        T = wm.period
+        t = ds.time.values
+        nper = int(min(6, (t[-1] - 4 * T) // T))
+        if nper >= 2:
+            t0 = t[-1] - nper * T
+            w = t >= t0 - 1e-9
+            lines += [f"Regular-wave statistics over the last {nper} periods ({t0:.2f}-{t[-1]:.2f} s):", "",
+                      "| gauge | x (m) | H mean (m) | a1 (m) | a2 (m) | a3 (m) |", "|---|---|---|---|---|---|"]
+            names = [str(n) for n in ds["surface_gauge"].values]
+            xs = [float(v) for v in ds["surface_gauge_x"].values]
+            for j, name in enumerate(names):
+                e = ds["eta"].values[w, j]
+                tt = t[w]
+                z = zero_crossing(tt, e)
+                amps = []
+                for k in (1, 2, 3):
+                    om = 2 * math.pi * k / T
+                    amps.append(2 * abs(np.mean((e - e.mean()) * np.exp(-1j * om * tt))))
+                lines.append(f"| {name} | {xs[j]:.3f} | {z.H_mean:.4f} | {amps[0]:.4f} | {amps[1]:.4f} | "
+                             f"{amps[2]:.4f} |")
+            lines.append("")
+            sep = [n for n in ("S1", "S2", "S3") if n in names]
+            if len(sep) >= 2:
+                idx = [names.index(n) for n in sep]
+                depth = case.water.level - float(np.interp(xs[idx[0]], *np.asarray(case.bathymetry.points).T))
+                sp = separate(t[w], ds["eta"].values[w][:, idx].T, [xs[i] for i in idx], depth,
+                              fmin=0.5 / T, fmax=1.5 / T)
+                lines += [f"Incident/reflected separation at {', '.join(sep)}: incident H = "
+                          f"{sp.H_incident:.4f} m, reflection coefficient Kr = {sp.Kr:.3f}.", ""]
+                for n in ("T1", "T2"):
+                    if n in names:
+                        z = zero_crossing(t[w], ds["eta"].values[w, names.index(n)])
+                        lines.append(f"Transmission coefficient at {n}: Kt = H({n}) / H_incident = "
+                                     f"{z.H_mean / sp.H_incident:.3f}.")
+                lines.append("")
+            if "overtopped_volume" in ds:
+                for name in ds["overtopping_section"].values:
+                    v = ds["overtopped_volume"].sel(overtopping_section=name).values
+                    per = (float(np.interp(t[-1], t, v)) - float(np.interp(t0, t, v))) / nper
+                    lines += [f"Overtopped volume per wave at {name}: {per:.5f} m^3/m (mean of the "
+                              f"last {nper} periods).", ""]
+    # overtopping and forces
+    extra = []
+    if "overtopped_volume" in ds:
+        for name in ds["overtopping_section"].values:
+            v = float(ds["overtopped_volume"].sel(overtopping_section=name).values[-1])
+            extra.append(f"| overtopped volume at {name} | {v:.5f} m^3/m |")
+    if "fx" in ds:
+        for name in ds["force_probe"].values:
+            fx = ds["fx"].sel(force_probe=name).values
+            k = int(np.nanargmax(np.abs(fx)))
+            extra.append(f"| peak horizontal force {name} | {fx[k]:.1f} N/m at t = {float(ds.time[k]):.3f} s |")
+    if extra:
+        lines += ["| result | value |", "|---|---|"] + extra + [""]
+    # snapshots and free-surface profiles
+    frames = _vtk_frames(run_dir)
+    snaps = case.validation.snapshot_times
+    if frames and snaps:
+        off = shift if shift is not None else 0.0
+        ft = np.array([f[0] for f in frames])
+        fig, axes = plt.subplots(len(snaps), 2, figsize=(13, 2.3 * len(snaps) + 0.5), squeeze=False,
+                                 dpi=90, gridspec_kw={"width_ratios": [2, 1]})
+        L = case.flume.length
+        for i, ts in enumerate(snaps):
+            k = int(np.argmin(np.abs(ft - (ts + off))))
+            x, z, dat = _read_frame(frames[k][1])
+            ax = axes[i, 0]
+            fl = dat["kind"] == FLUID
+            sc = scatter_particles(ax, x, z, dat["pressure"], dat["kind"], case.spacing,
+                                   max(float(np.percentile(dat["pressure"][fl], 99)), 1.0), L,
+                                   float(np.ptp(z)))
+            ax.set_aspect("auto")
+            ax.set_title(f"t = {ts:.2f} s (data clock) = {ft[k]:.2f} s (run)", fontsize=8)
+            xc, top = free_surface(x, z, dat["kind"], case.spacing, 0.0, L)
+            axes[i, 1].plot(xc, top, "b-", lw=0.8)
+            axes[i, 1].set_title("free surface (top of the water)", fontsize=8)
+        fig.tight_layout()
+        fig.savefig(report_dir / "snapshots.png")
+        plt.close(fig)
+        lines += ["![snapshots](snapshots.png)", ""]
+    (report_dir / "report.md").write_text("\n".join(lines) + "\n")
+    return rows
