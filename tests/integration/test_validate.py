@@ -31,3 +31,32 @@ def test_every_builtin_case_builds_and_runs_a_few_steps():
         sim = Simulation(b.model, stop_iteration=3)
         sim.run()
         assert b.model.iteration == 3, name
+
+
+def test_clock_alignment_by_crest_and_by_phase(tmp_path):
+    import numpy as np
+    import xarray as xr
+    from coastsph.casefile import validate_case
+    from coastsph.validate import clock_shift
+    t = np.arange(0, 20, 0.01)
+    sim = 0.05 / np.cosh(2.0 * (t - 9.0)) ** 2
+    f = tmp_path / "g.txt"
+    td = np.arange(-3, 5, 0.05)
+    np.savetxt(f, np.c_[td, 0.05 / np.cosh(2.0 * (td - 0.7)) ** 2])
+    ds = xr.Dataset({"elevation": (("time", "surface_gauge"), sim[:, None]),
+                     "eta": (("time", "surface_gauge"), sim[:, None])},
+                    coords={"time": t, "surface_gauge": ["G"]})
+    base = {"spacing": 0.05, "flume": {"length": 10.0, "height": 1.0}, "water": {"level": 0.5},
+            "probes": [{"type": "surface", "name": "G", "x": 5.0, "data": str(f)}]}
+    c = validate_case({**base, "validation": {"align": "crest", "align_probe": "G"}})
+    shift, how = clock_shift(c, ds)
+    assert abs(shift - 8.3) < 0.03 and "crest" in how
+    # phase: a sine recorded on a clock 2.3 s ahead
+    sim = 0.01 * np.sin(2 * np.pi * t / 2.0)
+    ds["eta"] = (("time", "surface_gauge"), sim[:, None])
+    td = np.arange(30, 36, 0.05)
+    np.savetxt(f, np.c_[td, 0.01 * np.sin(2 * np.pi * (td - 30 + 2.3 - 10.0) / 2.0)])
+    c = validate_case({**base, "validation": {"align": "phase", "align_probe": "G"}})
+    shift, how = clock_shift(c, ds)
+    lag = (td[0] + shift - (td[0] - 30 + 2.3 - 10.0 + 30)) % 2.0
+    assert min(lag, 2.0 - lag) < 0.03 and "correlation" in how
