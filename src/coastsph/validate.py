@@ -79,6 +79,11 @@ def free_surface(x, z, kind, spacing, x0, x1):
     return 0.5 * (edges[:-1] + edges[1:]), top
 
 
+def built_structures(case):
+    from .geometry import structure_polygon
+    return [structure_polygon(s_, case) for s_ in case.structures]
+
+
 def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, progress=False):
     """Write ``report_dir/report.md`` and its figures; returns the table rows."""
     import matplotlib
@@ -212,17 +217,25 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
         fig, axes = plt.subplots(len(snaps), 2, figsize=(13, 2.3 * len(snaps) + 0.5), squeeze=False,
                                  dpi=90, gridspec_kw={"width_ratios": [2, 1]})
         L = case.flume.length
+        # frame the structures (and 2.5 m in front of them) when there are any
+        xa = max(0.0, min(float(p.bounds[0]) for p in (built_structures(case))) - 2.5) \
+            if case.structures else 0.0
         for i, ts in enumerate(snaps):
             k = int(np.argmin(np.abs(ft - (ts + off))))
             x, z, dat = _read_frame(frames[k][1])
             ax = axes[i, 0]
             fl = dat["kind"] == FLUID
-            sc = scatter_particles(ax, x, z, dat["pressure"], dat["kind"], case.spacing,
-                                   max(float(np.percentile(dat["pressure"][fl], 99)), 1.0), L,
-                                   float(np.ptp(z)))
+            view = x >= xa - 1e-9
+            zt = float(z[view & fl].max()) + 0.05 if (view & fl).any() else float(z.max())
+            zb = float(z[view].min())
+            ax.set_xlim(xa, L + 0.05)
+            ax.set_ylim(zb, zt)
+            sc = scatter_particles(ax, x[view], z[view], dat["pressure"][view], dat["kind"][view],
+                                   case.spacing, max(float(np.percentile(dat["pressure"][fl], 99)), 1.0),
+                                   L - xa, zt - zb)
             ax.set_aspect("auto")
             ax.set_title(f"t = {ts:.2f} s (data clock) = {ft[k]:.2f} s (run)", fontsize=8)
-            xc, top = free_surface(x, z, dat["kind"], case.spacing, 0.0, L)
+            xc, top = free_surface(x, z, dat["kind"], case.spacing, xa, L)
             axes[i, 1].plot(xc, top, "b-", lw=0.8)
             axes[i, 1].set_title("free surface (top of the water)", fontsize=8)
         fig.tight_layout()
