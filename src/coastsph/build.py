@@ -4,13 +4,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-import numpy as np
 
 from .eos import tait_b
 from .geometry import FlumeGeometry, build_particles, check_particles
 from .model import Domain, Model
 from .params import Case, sound_speed
-from .particles import FLUID
 
 
 @dataclass
@@ -22,12 +20,6 @@ class Built:
     model: Model
     depth: float        # m, the water depth h0 that sets the speed of sound
     settled: dict = field(default_factory=dict)   # settling steps and residual speed
-
-
-def water_depth(p, spacing: float, surface_top: float) -> float:
-    """h0 for c0 = k sqrt(g h0): the highest hydrostatic surface above the lowest fluid row."""
-    fl = p.kind == FLUID
-    return float(surface_top - (p.z[fl].min() - 0.5 * spacing))
 
 
 def build(case: Case, check: bool = True, settle: bool = True) -> Built:
@@ -45,7 +37,7 @@ def build(case: Case, check: bool = True, settle: bool = True) -> Built:
     depth = float(surf.max() - (F[:, 1].min() - 0.5 * dx))
     c0 = sound_speed(ph, depth)
     B = tait_b(c0, ph.rho0, ph.gamma)
-    p = build_particles(geo, ph.rho0, ph.gravity, B, ph.gamma)
+    p = build_particles(geo, ph.rho0, ph.gravity, B, ph.gamma, fluid=(F, surf))
     if check:
         check_particles(p, geo)
     L, H = case.flume.length, case.flume.height

@@ -158,7 +158,6 @@ def run(
     out = out or Path("runs") / c.name
     try:
         if compare_mls:
-            from .build import build
             results = {}
             for lab, filt in (("no filter", "none"), ("MLS", "mls")):
                 cc = c.model_copy(update={"physics": c.physics.model_copy(update={"density_filter": filt})})

@@ -483,15 +483,17 @@ class FlumeGeometry:
         return F, surf
 
 
-def build_particles(geo: FlumeGeometry, rho0: float, g: float, B: float, gamma: float) -> Particles:
+def build_particles(geo: FlumeGeometry, rho0: float, g: float, B: float, gamma: float,
+                    fluid=None) -> Particles:
     """Fluid and boundary particles of a case, hydrostatic (Eq. 19) under the local surface;
     boundary particles take the surface of the nearest fluid particle within their layers
-    (rho0 where dry)."""
+    (rho0 where dry).  ``fluid``: the (points, surfaces) of :meth:`FlumeGeometry.fluid_points`,
+    when the caller has them already."""
     from scipy.spatial import cKDTree
     from .eos import hydrostatic_density
     case = geo.case
     dx = case.spacing
-    F, surf = geo.fluid_points()
+    F, surf = fluid if fluid is not None else geo.fluid_points()
     P, grp = geo.boundary_points()
     fluid = Particles.new(F[:, 0], F[:, 1], FLUID, group=0)
     walls = Particles.new(P[:, 0], P[:, 1], FIXED, group=0)

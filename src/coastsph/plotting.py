@@ -81,12 +81,11 @@ def plot_geometry(built, path: Path, zoom: tuple | None = None) -> Path:
 
 
 def _load_data(probe: dict) -> np.ndarray | None:
+    from .probes.base import read_measurements
     f = probe.get("data")
     if not f or not Path(f).is_file():
         return None
-    d = np.loadtxt(f, comments="#", ndmin=2)
-    return np.column_stack([d[:, 0] + probe.get("data_time_shift", 0.0),
-                            d[:, 1] * probe.get("data_scale", 1.0)])
+    return read_measurements(f, probe.get("data_scale", 1.0), probe.get("data_time_shift", 0.0))
 
 
 def plot_run(run_dir: Path, animate: bool = True, out: Path | None = None) -> list[Path]:

@@ -139,8 +139,7 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
             (out / "images").mkdir(exist_ok=True)
             vmax = hydrostatic_scale(built) if oc.images.field == "pressure" else None
             iw_sched = schedule_of(oc.images)
-            iw = ImageWriter(out / "images", colour_by=oc.images.field, vmax=vmax,
-                             geometry=built.geometry)
+            iw = ImageWriter(out / "images", colour_by=oc.images.field, vmax=vmax)
             sim.add_callback(iw, iw_sched, "images")
             named["images"] = (iw_sched, iw)
 

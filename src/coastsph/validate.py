@@ -20,10 +20,9 @@ from .particles import FLUID
 
 
 def _data(p) -> np.ndarray | None:
-    if not p.data:
-        return None
-    d = np.loadtxt(p.data, comments="#", ndmin=2)
-    return np.column_stack([d[:, 0], d[:, 1] * p.data_scale])
+    """The probe's measurements on the data's own clock (scaled to SI)."""
+    from .probes.base import read_measurements
+    return read_measurements(p.data, p.data_scale) if p.data else None
 
 
 def _series(ds, probe) -> tuple[np.ndarray, np.ndarray, str, str]:
@@ -230,9 +229,9 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
             zb = float(z[view].min())
             ax.set_xlim(xa, L + 0.05)
             ax.set_ylim(zb, zt)
-            sc = scatter_particles(ax, x[view], z[view], dat["pressure"][view], dat["kind"][view],
-                                   case.spacing, max(float(np.percentile(dat["pressure"][fl], 99)), 1.0),
-                                   L - xa, zt - zb)
+            scatter_particles(ax, x[view], z[view], dat["pressure"][view], dat["kind"][view],
+                              case.spacing, max(float(np.percentile(dat["pressure"][fl], 99)), 1.0),
+                              L - xa, zt - zb)
             ax.set_aspect("auto")
             ax.set_title(f"t = {ts:.2f} s (data clock) = {ft[k]:.2f} s (run)", fontsize=8)
             xc, top = free_surface(x, z, dat["kind"], case.spacing, xa, L)

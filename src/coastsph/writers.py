@@ -5,16 +5,13 @@
   series index that ParaView opens, rewritten after each snapshot so that an interrupted run
   still has a valid index.
 - :class:`ImageWriter` - PNG images of the particles coloured by a field (pressure by default).
-- :class:`SeriesCSVWriter` - a CSV of named scalar probes (e.g. the surge front) over time.
 """
 
 from __future__ import annotations
 
-import csv
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
@@ -120,9 +117,8 @@ def _limits(values, fl, field: str, vmax):
 
 
 def plot_particles(ax, model, vmax: float | None = None, title: str | None = None,
-                   field: str = "pressure", geometry=None):
-    """Scatter of the model's particles coloured by ``field``; walls in grey; the structures'
-    outlines when ``geometry`` is given."""
+                   field: str = "pressure"):
+    """Scatter of the model's particles coloured by ``field``; walls in grey."""
     p = model.particles
     fl = p.kind == FLUID
     vals = particle_field(model, field)
@@ -144,7 +140,6 @@ class ImageWriter:
     folder: Path
     colour_by: str = "pressure"
     vmax: float | None = None
-    geometry: object = None
     files: list = field(default_factory=list)
 
     def __call__(self, sim) -> None:
@@ -157,7 +152,7 @@ class ImageWriter:
         w = 10.0
         hgt = min(max(2.5, w * zr / xr + 1.2), 8.0)
         fig, ax = plt.subplots(figsize=(w, hgt), dpi=110)
-        sc = plot_particles(ax, m, self.vmax, field=self.colour_by, geometry=self.geometry)
+        sc = plot_particles(ax, m, self.vmax, field=self.colour_by)
         fig.colorbar(sc, ax=ax, label=FIELD_LABELS[self.colour_by], shrink=0.8)
         fig.tight_layout()
         path = Path(self.folder) / f"{self.colour_by}_t{m.time:07.3f}.png"
@@ -166,34 +161,3 @@ class ImageWriter:
         plt.close(fig)
         os.replace(tmp, path)
         self.files.append(path)
-
-
-@dataclass
-class SeriesCSVWriter:
-    """Samples named scalar functions of the model into a CSV (``time`` first, s); with
-    ``path = None`` the samples are only kept in memory (``array()``)."""
-
-    path: Path | None
-    probes: dict[str, Callable]
-    units: dict[str, str] = field(default_factory=dict)
-    rows: list = field(default_factory=list)
-
-    def __call__(self, sim) -> None:
-        m = sim.model
-        self.rows.append([m.time] + [float(f(m)) for f in self.probes.values()])
-        self.flush()
-
-    def flush(self) -> None:
-        if self.path is None:
-            return
-        path = Path(self.path)
-        tmp = path.with_suffix(".tmp")
-        with open(tmp, "w", newline="") as fh:
-            wr = csv.writer(fh)
-            wr.writerow(["time_s"] + [f"{k}_{self.units.get(k, '')}".rstrip("_") for k in self.probes])
-            for r in self.rows:
-                wr.writerow([f"{v:.9g}" for v in r])
-        os.replace(tmp, path)
-
-    def array(self) -> np.ndarray:
-        return np.asarray(self.rows, dtype=float)

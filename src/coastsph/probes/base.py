@@ -11,6 +11,13 @@ from ..kernels import wendland_alpha
 from ..neighbours import sort_by_cell
 
 
+def read_measurements(path, scale: float = 1.0, time_shift: float = 0.0) -> np.ndarray:
+    """A probe's data file (two columns, time s and value; '#' comments) as (time + time_shift,
+    value * scale) columns."""
+    d = np.loadtxt(path, comments="#", ndmin=2)
+    return np.column_stack([d[:, 0] + time_shift, d[:, 1] * scale])
+
+
 @dataclass
 class ProbeContext:
     """One sampling instant: the model's particles sorted by cell (a private copy, so probes
