@@ -6,6 +6,7 @@ a plain array:
 - ``p_<field>``: particle arrays (x, z, u, w, rho, mass, kind, group, xref, zref) in their
   current order (the order matters for bit-for-bit continuation);
 - ``tau``: the lagged SPS stress (txx, txz, tzz, nut) of the last force evaluation;
+- ``sort_ref``: the positions at the last cell sort (2 x N; the cell lists are rebuilt from them);
 - ``scalars``: time, iteration, wall time so far, filter applications, removed count, and the
   three dt limits of the last step; ``dt_history``; ``removed_x``, ``removed_volume``;
 - ``json``: a JSON text with the schedule states, probe-recorder samples and per-probe state,
@@ -53,6 +54,8 @@ def state_arrays(sim, extra: dict) -> dict:
     arrays["dt_history"] = np.asarray(sim.dt_history, dtype=np.float64)
     arrays["removed_x"] = np.concatenate(m.removed_x) if m.removed_x else np.zeros(0)
     arrays["removed_volume"] = np.concatenate(m.removed_volume) if m.removed_volume else np.zeros(0)
+    arrays["sort_ref"] = (np.stack([m.sort_x, m.sort_z]) if m.sort_x is not None
+                          else np.zeros((2, 0)))
     arrays["format_version"] = np.array(FORMAT_VERSION)
     arrays["json"] = np.array(json.dumps(extra))
     return arrays
@@ -129,3 +132,11 @@ def restore_model(model, arrays: dict) -> None:
     model.dt_limits = (float(s[5]), float(s[6]), float(s[7]))
     model.removed_x = [arrays["removed_x"]] if arrays["removed_x"].size else []
     model.removed_volume = [arrays["removed_volume"]] if arrays["removed_volume"].size else []
+    ref = arrays.get("sort_ref")
+    if ref is not None and ref.shape == (2, len(p)):
+        # the cell lists of the last sort, so the run continues bit for bit
+        from .neighbours import sort_by_cell
+        order, cs = sort_by_cell(ref[0], ref[1], model.grid)
+        if np.array_equal(order, np.arange(len(p))):
+            model.sort_x, model.sort_z = (np.ascontiguousarray(a) for a in ref)
+            model.cell_start = cs

@@ -38,10 +38,10 @@ def density_filter(x, z, rho, mass, kind, cell_start, xmin, zmin, cell, ncx, ncz
         a00 = a01 = a02 = a11 = a12 = a22 = 0.0
         sw = 0.0
         smw = 0.0
-        cz0, cz1, cx0, cx1 = stencil(xa, za, xmin, zmin, inv, ncx, ncz)
-        for cz in range(cz0, cz1):
-            row = cz * ncx
-            for b in range(cell_start[row + cx0], cell_start[row + cx1]):
+        cx0, cx1, cz0, cz1 = stencil(xa, za, xmin, zmin, inv, ncx, ncz)
+        for cx in range(cx0, cx1):
+            col = cx * ncz
+            for b in range(cell_start[col + cz0], cell_start[col + cz1]):
                 if kind[b] != FLUID:
                     continue
                 dx = xa - x[b]
@@ -77,9 +77,9 @@ def density_filter(x, z, rho, mass, kind, cell_start, xmin, zmin, cell, ncx, ncz
         b1 = c01 / det
         b2 = c02 / det
         acc = 0.0
-        for cz in range(cz0, cz1):
-            row = cz * ncx
-            for b in range(cell_start[row + cx0], cell_start[row + cx1]):
+        for cx in range(cx0, cx1):
+            col = cx * ncz
+            for b in range(cell_start[col + cz0], cell_start[col + cz1]):
                 if kind[b] != FLUID:
                     continue
                 dx = xa - x[b]

@@ -2,7 +2,7 @@
 
 One step of the Monaghan (1989) predictor-corrector, in the form used by SPHysics:
 
-    sort particles by cell (neighbour search), apply the density filter every N steps,
+    sort particles by cell if one drifted too far, apply the density filter every N steps,
     F^n      = forces(state^n)
     state*   = state^n + dt/2 F^n                     (predictor, t + dt/2)
     F*       = forces(state*)
@@ -36,7 +36,7 @@ from .neighbours import CELLS_PER_RADIUS, Grid, sort_by_cell
 from .params import PhysicsParams, TimeParams, sound_speed
 from .particles import FIXED, FLUID, MOVING, Particles
 
-SKIN = 0.1  # extra cell width, in units of h, so one cell sort serves both stages of a step
+SKIN = 0.1  # extra cell width, in units of h: one cell sort serves until a particle drifts SKIN h/2
 
 
 @dataclass
@@ -149,6 +149,7 @@ class Model:
         self.dt_limits = (math.inf, math.inf, math.inf)
         self.filter_applications = 0
         self.removed = 0
+        self.sorts = 0                   # cell sorts so far (diagnostic)
         self.dampers: list = []          # damping zones (coastsph.absorption), applied after each step
         self.removed_x: list = []        # x (m) of removed fluid, one array per removal
         self.removed_volume: list = []   # their volumes per metre width (m^3/m)
@@ -162,6 +163,8 @@ class Model:
         self.half = self.particles.copy()
         self._share_static()
         self._rho_tmp = np.zeros(n)
+        self.sort_x = None        # positions (m) at the last cell sort; None: sort before use
+        self.sort_z = None
 
     STATIC = ("mass", "kind", "group", "xref", "zref")
 
@@ -195,6 +198,18 @@ class Model:
                 F.txx, F.txz, F.tzz, F.nut = (np.ascontiguousarray(a[order])
                                               for a in (F.txx, F.txz, F.tzz, F.nut))
         self.cell_start = cs
+        self.sort_x = src.x.copy()
+        self.sort_z = src.z.copy()
+        self.sorts += 1
+
+    def _stale(self, s: Particles) -> bool:
+        """True if a particle of state ``s`` drifted more than SKIN h / 2 from where it was at
+        the last sort: then the cell lists may miss a pair (the cells are 2h + SKIN h wide and
+        both members of a pair may have drifted)."""
+        if self.sort_x is None or self.sort_x.shape[0] != s.x.shape[0]:
+            return True
+        d = 0.5 * SKIN * self.h
+        return _max_displacement2(self.sort_x, self.sort_z, s.x, s.z) > d * d
 
     def _apply_motions(self, p: Particles, t: float):
         for gid, motion in self.motions.items():
@@ -250,10 +265,13 @@ class Model:
 
     # ------------------------------------------------------------------ the step
     def step(self, dt: float) -> None:
-        """Advance the state by ``dt`` seconds (two force evaluations)."""
+        """Advance the state by ``dt`` seconds (two force evaluations).  The particles are
+        re-sorted by cell only when one has drifted more than SKIN h / 2 since the last sort
+        (every few steps in a moving flow; never in still water)."""
         p = self.particles
         half = self.half
-        self._sort(half)
+        if self._stale(p):
+            self._sort(half)
         ph = self.physics
         if ph.density_filter != "none" and ph.filter_every > 0 and self.iteration > 0 \
                 and self.iteration % ph.filter_every == 0:
@@ -262,9 +280,8 @@ class Model:
         _advance(p.x, p.z, p.u, p.w, p.rho, F.vx, F.vz, F.ax, F.az, F.drho, p.kind, 0.5 * dt,
                  ph.rho0, half.x, half.z, half.u, half.w, half.rho)
         self._apply_motions(half, self.time + 0.5 * dt)
-        margin = 0.5 * SKIN * self.h
-        if _max_displacement2(p.x, p.z, half.x, half.z) > margin * margin:
-            # a particle moved too far for the cell lists of state n: re-sort on state*
+        if self._stale(half):
+            # a particle moved too far for the cell lists: re-sort on state*
             self._sort(half, by=half)
         F = self.compute_forces(half)
         _advance(p.x, p.z, p.u, p.w, p.rho, F.vx, F.vz, F.ax, F.az, F.drho, p.kind, dt,

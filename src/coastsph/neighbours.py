@@ -1,9 +1,11 @@
 """Cell-linked-list neighbour search.
 
 The domain box is cut into square cells of side ``cell >= 2h`` (the kernel support).  Particles
-are kept sorted by cell index ``cz * ncx + cx`` (counting sort, O(N)), so the particles of one row
-of three neighbouring cells form one contiguous range of the arrays: a particle's candidates are
-three contiguous slices, read with unit stride.  ``cell_start[c] .. cell_start[c+1]`` are the
+are kept sorted by cell index ``cx * ncz + cz`` (column-major; counting sort, O(N)), so the
+particles of one column of three neighbouring cells form one contiguous range of the arrays: a
+particle's candidates are three contiguous slices, read with unit stride.  Column-major, because
+flumes are long: :mod:`coastsph.interaction` splits the columns into blocks of equal work that
+threads sweep in parallel.  ``cell_start[c] .. cell_start[c+1]`` are the
 particles of cell ``c``.  Particles outside the box are clamped into the edge cells (the
 simulation's domain check reports or removes them before that matters).
 """
@@ -57,14 +59,14 @@ CELLS_PER_RADIUS = 1
 
 @njit(inline="always", cache=True)
 def stencil(x, z, xmin, zmin, inv_cell, ncx, ncz):
-    """The cells within CELLS_PER_RADIUS of the cell of (x, z): rows cz0 .. cz1-1, and in each
-    row the cells cx0 .. cx1-1, whose particles are the contiguous range
-    cell_start[row + cx0] .. cell_start[row + cx1].  With radius-wide cells (1, the default) that
+    """The cells within CELLS_PER_RADIUS of the cell of (x, z): columns cx0 .. cx1-1, and in each
+    column the cells cz0 .. cz1-1, whose particles are the contiguous range
+    cell_start[col + cz0] .. cell_start[col + cz1] with col = cx * ncz.  With radius-wide cells (1, the default) that
     is 3 x 3; finer cells (2 or 3 per radius) check fewer candidate pairs but measured slower
     (2.9 -> 2.1 and 2.4 M particle-steps/s at 40k), so 1 it is."""
     cx, cz = cell_of(x, z, xmin, zmin, inv_cell, ncx, ncz)
     k = CELLS_PER_RADIUS
-    return max(cz - k, 0), min(cz + k + 1, ncz), max(cx - k, 0), min(cx + k, ncx - 1) + 1
+    return max(cx - k, 0), min(cx + k + 1, ncx), max(cz - k, 0), min(cz + k + 1, ncz)
 
 
 @njit(parallel=True, cache=True)
@@ -73,7 +75,7 @@ def cell_ids(x, z, xmin, zmin, cell, ncx, ncz):
     out = np.empty(x.shape[0], dtype=np.int64)
     for i in prange(x.shape[0]):
         cx, cz = cell_of(x[i], z[i], xmin, zmin, inv, ncx, ncz)
-        out[i] = cz * ncx + cx
+        out[i] = cx * ncz + cz
     return out
 
 
@@ -110,11 +112,11 @@ def count_neighbours(x, z, cell_start, xmin, zmin, cell, ncx, ncz, radius):
     r2max = radius * radius
     out = np.zeros(n, dtype=np.int64)
     for a in prange(n):
-        cz0, cz1, cx0, cx1 = stencil(x[a], z[a], xmin, zmin, inv, ncx, ncz)
+        cx0, cx1, cz0, cz1 = stencil(x[a], z[a], xmin, zmin, inv, ncx, ncz)
         k = 0
-        for cz in range(cz0, cz1):
-            row = cz * ncx
-            for b in range(cell_start[row + cx0], cell_start[row + cx1]):
+        for cx in range(cx0, cx1):
+            col = cx * ncz
+            for b in range(cell_start[col + cz0], cell_start[col + cz1]):
                 dx = x[a] - x[b]
                 dz = z[a] - z[b]
                 if b != a and dx * dx + dz * dz < r2max:
@@ -135,11 +137,11 @@ def neighbour_lists(x, z, cell_start, xmin, zmin, cell, ncx, ncz, radius):
     inv = 1.0 / cell
     r2max = radius * radius
     for a in range(n):
-        cz0, cz1, cx0, cx1 = stencil(x[a], z[a], xmin, zmin, inv, ncx, ncz)
+        cx0, cx1, cz0, cz1 = stencil(x[a], z[a], xmin, zmin, inv, ncx, ncz)
         k = offsets[a]
-        for cz in range(cz0, cz1):
-            row = cz * ncx
-            for b in range(cell_start[row + cx0], cell_start[row + cx1]):
+        for cx in range(cx0, cx1):
+            col = cx * ncz
+            for b in range(cell_start[col + cz0], cell_start[col + cz1]):
                 dx = x[a] - x[b]
                 dz = z[a] - z[b]
                 if b != a and dx * dx + dz * dz < r2max:

@@ -86,12 +86,12 @@ def test_cell_ids_clamp_outside_particles():
     assert np.all((ids >= 0) & (ids < grid.ncells))
     assert ids[0] == 0            # left of the box -> cx = 0
     assert ids[1] == 0            # far below-left -> corner cell
-    assert ids[2] == 2 * 4 + 3    # beyond both top and right edge -> last cell
-    assert ids[3] == 3            # far right -> cx = ncx - 1, cz = 0
+    assert ids[2] == 3 * 3 + 2    # beyond both top and right edge -> last cell (column-major)
+    assert ids[3] == 3 * 3        # far right -> cx = ncx - 1, cz = 0
     assert ids[4] == 0
     # exact multiples of the cell size: in [k cell, (k+1) cell) up to rounding of 1/cell
-    assert ids[5] in (0, 1, 4, 5)
-    assert ids[6] in (2 * 4 + 1, 2 * 4 + 2, 1 * 4 + 1, 1 * 4 + 2)
+    assert ids[5] in (0, 1, 3, 4)
+    assert ids[6] in (1 * 3 + 2, 2 * 3 + 2, 1 * 3 + 1, 2 * 3 + 1)
 
 
 # ---------------------------------------------------------------------------- deterministic sets
@@ -150,8 +150,8 @@ def test_coincident_particles_and_single_cell():
 
 def test_sorted_input_unchanged_order():
     grid = Grid.covering(0.0, 1.0, 0.0, 1.0, 0.25)
-    x = np.array([0.1, 0.3, 0.6, 0.1, 0.9])
-    z = np.array([0.1, 0.1, 0.1, 0.6, 0.9])
+    x = np.array([0.1, 0.1, 0.3, 0.6, 0.9])     # column-major: by column, then row
+    z = np.array([0.1, 0.6, 0.1, 0.1, 0.9])
     order, cs = sort_by_cell(x, z, grid)
     np.testing.assert_array_equal(order, np.arange(5))
 

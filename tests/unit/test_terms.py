@@ -321,3 +321,74 @@ def test_lagged_force_pass_consistent(viscosity, xsph):
         _close(out[name], ref[name], name)
     for name in ("txx", "txz", "tzz", "nut"):
         _close(out["n" + name], ref[name], "next " + name)
+
+
+# ---------------------------------------------------------------------------- pair walk
+
+def _strip(seed, drift):
+    """A jittered strip of about 300 particles over some 40 cell columns (so the force pass
+    splits it into many column blocks), sorted on cells of side 2.1 h as the model's, then each
+    particle moved by up to ``drift`` (m) as between two sorts."""
+    rng = np.random.default_rng(seed)
+    nx, nz = 75, 4
+    x = np.repeat(np.arange(nx) * DX, nz) + rng.uniform(-0.2, 0.2, nx * nz) * DX
+    z = np.tile(np.arange(nz) * DX, nx) + rng.uniform(-0.2, 0.2, nx * nz) * DX
+    n = x.size
+    kind = np.where(z < 0.5 * DX, 1, 0).astype(np.int8)          # bottom row: fixed boundary
+    kind[(kind == 0) & (rng.uniform(size=n) < 0.05)] = 2          # a few moving ones
+    u = rng.normal(0.0, 1.0, n) * (kind != 1)
+    w = rng.normal(0.0, 1.0, n) * (kind != 1)
+    rho = 1000.0 + rng.uniform(-10.0, 10.0, n)
+    mass = 1000.0 * DX * DX * (1.0 + rng.uniform(-0.05, 0.05, n))
+    grid = Grid.covering(-DX, nx * DX, -DX, nz * DX, 2.1 * H)
+    order, cs = sort_by_cell(x, z, grid)
+    arrs = [np.ascontiguousarray(a[order]) for a in (x, z, u, w, rho, mass, kind)]
+    ang = rng.uniform(0.0, 2.0 * math.pi, n)
+    arrs[0] = arrs[0] + drift * np.cos(ang)
+    arrs[1] = arrs[1] + drift * np.sin(ang)
+    return arrs, cs, grid
+
+
+def test_column_blocks_cover_and_balance():
+    from coastsph.interaction import N_BLOCKS, column_blocks
+    arrs, cs, grid = _strip(0, 0.0)
+    b = column_blocks(cs, grid.ncx, grid.ncz, N_BLOCKS, arrs[6])
+    assert b[0] == 0 and b[-1] == grid.ncx
+    assert np.all(np.diff(b) >= 2)                  # blocks at least two columns wide
+    assert len(b) - 1 >= 8                          # the strip is really split
+    counts = cs[b[1:] * grid.ncz] - cs[b[:-1] * grid.ncz]
+    assert counts.sum() == len(arrs[0])
+    for ncx in (1, 2, 3, 4, 5):                     # tiny grids: one block, or blocks of >= 2
+        cs1 = np.arange(ncx * 2 + 1)
+        b1 = column_blocks(cs1, ncx, 2, N_BLOCKS, np.zeros(ncx * 2, dtype=np.int8))
+        assert b1[0] == 0 and b1[-1] == ncx and (len(b1) == 2 or np.all(np.diff(b1) >= 2))
+
+
+@pytest.mark.parametrize("lagged", [False, True])
+@pytest.mark.parametrize("seed", [0, 1])
+def test_pair_walk_many_blocks_with_drift(lagged, seed):
+    """The force pass walks each pair once over column blocks: on a long strip (many blocks),
+    with particles drifted by up to 0.05 h since the sort, it still finds every pair and gives
+    the reference's forces, density rates and (lagged) next SPS stress."""
+    v, prm = _params()
+    arrs, cs, grid = _strip(seed, 0.049 * H)
+    x, z, u, w, rho, m, kind = arrs
+    n = len(x)
+    p = _tait(rho, v)
+    ref = _reference(arrs, p, v, "laminar", True, True)
+    sps_pass, force_pass = build_interaction("laminar", True, True)
+    out = {k: np.full(n, np.nan) for k in ("ax", "az", "drho", "vx", "vz", "visc_max",
+                                           "ntxx", "ntxz", "ntzz", "nnut")}
+    irho2 = 1.0 / (rho * rho)
+    txx, txz, tzz = (np.ascontiguousarray(ref[k]) for k in ("txx", "txz", "tzz"))
+    impl = force_pass.lagged if lagged else force_pass.impl
+    nt = [out[k] for k in ("ntxx", "ntxz", "ntzz", "nnut")] if lagged else [txx, txz, tzz,
+                                                                             out["visc_max"]]
+    impl(x, z, u, w, rho, p, p * irho2, irho2, m, kind, txx, txz, tzz, cs, grid.xmin, grid.zmin,
+         grid.cell, grid.ncx, grid.ncz, prm, out["ax"], out["az"], out["drho"], out["vx"],
+         out["vz"], out["visc_max"], *nt)
+    for name in ("ax", "az", "drho", "vx", "vz", "visc_max"):
+        _close(out[name], ref[name], name)
+    if lagged:
+        for name in ("txx", "txz", "tzz", "nut"):
+            _close(out["n" + name], ref[name], "next " + name)

@@ -21,14 +21,14 @@ def interpolate_fluid(px, pz, x, z, rho, mass, kind, p, u, w, cell_start, xmin, 
     inv = 1.0 / cell
     r2max = 4.0 * h * h
     for i in prange(n):
-        cz0, cz1, cx0, cx1 = stencil(px[i], pz[i], xmin, zmin, inv, ncx, ncz)
+        cx0, cx1, cz0, cz1 = stencil(px[i], pz[i], xmin, zmin, inv, ncx, ncz)
         s0 = 0.0
         s1 = 0.0
         s2 = 0.0
         s3 = 0.0
-        for cz in range(cz0, cz1):
-            row = cz * ncx
-            for b in range(cell_start[row + cx0], cell_start[row + cx1]):
+        for cx in range(cx0, cx1):
+            col = cx * ncz
+            for b in range(cell_start[col + cz0], cell_start[col + cz1]):
                 if kind[b] != 0:
                     continue
                 dx = px[i] - x[b]
@@ -62,13 +62,13 @@ def boundary_forces(x, z, u, w, rho, p, mass, kind, group, gid, cell_start, xmin
     for b in prange(n):
         if kind[b] == 0 or group[b] != gid:
             continue
-        cz0, cz1, cx0, cx1 = stencil(x[b], z[b], xmin, zmin, inv, ncx, ncz)
+        cx0, cx1, cz0, cz1 = stencil(x[b], z[b], xmin, zmin, inv, ncx, ncz)
         fx = 0.0
         fz = 0.0
         pb = p[b] / (rho[b] * rho[b])
-        for cz in range(cz0, cz1):
-            row = cz * ncx
-            for a in range(cell_start[row + cx0], cell_start[row + cx1]):
+        for cx in range(cx0, cx1):
+            col = cx * ncz
+            for a in range(cell_start[col + cz0], cell_start[col + cz1]):
                 if kind[a] != 0:
                     continue
                 dx = x[a] - x[b]
