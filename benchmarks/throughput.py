@@ -9,6 +9,7 @@ is in the JSON too).
 
     python benchmarks/throughput.py                       # about 10k, 40k, 160k particles
     python benchmarks/throughput.py --particles 40000 --threads 2 --steps 200 --repeat 5 --json
+    python benchmarks/throughput.py --time-to-solution      # 1.0 s of the dam break at 0.01 m
 """
 
 from __future__ import annotations
@@ -35,8 +36,10 @@ def model_bytes(model) -> int:
         for v in vars(obj).values():
             if isinstance(v, np.ndarray):
                 seen[id(v)] = v.nbytes          # arrays shared between states count once
-    for a in (*model._tau_next, model._rho_tmp, model.cell_start):
-        seen[id(a)] = a.nbytes
+    for a in (*model._tau_next, model._rho_tmp, model.cell_start,
+              getattr(model, "sort_x", None), getattr(model, "sort_z", None)):
+        if a is not None:
+            seen[id(a)] = a.nbytes
     return sum(seen.values())
 
 
@@ -79,6 +82,24 @@ def run_one(n_target: int, steps: int, warmup: int, lagged: bool) -> dict:
             "sps_lagged": lagged}
 
 
+def time_to_solution(dx: float = 0.01, end_time: float = 1.0) -> dict:
+    """Wall time to simulate ``end_time`` s of the dam break at spacing ``dx`` with the default
+    adaptive dt, no output (compilation excluded: a 5-step warm-up on a copy first)."""
+    from coastsph import build
+    case = _case(dx, True)
+    warm = build(case, check=False).model
+    for _ in range(5):
+        warm.step(warm.stable_dt())
+    model = build(case, check=False).model
+    t0 = time.perf_counter()
+    while model.time < end_time - 1e-12:
+        model.step(min(model.stable_dt(), end_time - model.time))
+    wall = time.perf_counter() - t0
+    return {"particles": model.n, "spacing_m": dx, "simulated_s": end_time,
+            "steps": model.iteration, "wall_s": wall, "sorts": getattr(model, "sorts", None),
+            "particle_steps_per_s": model.n * model.iteration / wall}
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--particles", type=int, nargs="*", default=[10_000, 40_000, 160_000])
@@ -89,6 +110,8 @@ def main(argv=None) -> int:
     ap.add_argument("--fresh-sps", action="store_true",
                     help="separate SPS gradient pass (default: the lagged gradient, one walk per evaluation)")
     ap.add_argument("--json", action="store_true", help="one JSON object per run on stdout")
+    ap.add_argument("--time-to-solution", action="store_true",
+                    help="instead: wall time for 1.0 s of the dam break at 0.01 m (default dt)")
     a = ap.parse_args(argv)
     if a.threads:
         # must be set before numba starts its thread pool
@@ -96,6 +119,14 @@ def main(argv=None) -> int:
     import numba
     if a.threads:
         numba.set_num_threads(a.threads)
+    if a.time_to_solution:
+        r = time_to_solution()
+        r["threads"] = numba.get_num_threads()
+        print(json.dumps(r) if a.json else
+              f"{r['particles']} particles, {r['steps']} steps, {r['wall_s']:.1f} s wall for "
+              f"{r['simulated_s']} s simulated ({r['particle_steps_per_s'] / 1e6:.2f} M "
+              f"particle-steps/s, {r['sorts']} cell sorts)")
+        return 0
     if not a.json:
         print(f"{'particles':>10} {'steps':>6} {'wall s':>8} {'Mpart-steps/s':>14} {'B/particle':>11}")
     for n in a.particles:
