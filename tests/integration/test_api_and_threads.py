@@ -112,3 +112,29 @@ def test_same_result_for_one_and_two_threads(tmp_path, lagged):
         assert r.returncode == 0, r.stderr
         res.append(np.load(f))
     assert np.array_equal(res[0], res[1])
+
+
+def test_lazy_cell_sort_matches_sorting_every_step():
+    """The model re-sorts its cells only when a particle drifted SKIN h / 2: a dam break run that
+    way ends where a run sorting before every force evaluation ends (the same particles, matched
+    by their initial positions, to 1e-12 m), with far fewer sorts (12 against 600)."""
+    case = load_case("dambreak", ["spacing=0.05"])
+    runs = []
+    for lazy in (True, False):
+        model = build(case).model
+        if not lazy:
+            model._stale = lambda s: True
+        p0 = model.particles
+        start = {(a, b): (c, d) for a, b, c, d in zip(p0.xref, p0.zref, p0.x, p0.z)}
+        assert len(start) == model.n                       # initial positions identify particles
+        for _ in range(300):
+            model.step(model.stable_dt())
+        p = model.particles
+        order = np.lexsort((p.zref, p.xref))
+        moved = max(np.hypot(x - start[(a, b)][0], z - start[(a, b)][1])
+                    for a, b, x, z in zip(p.xref, p.zref, p.x, p.z))
+        runs.append((model.sorts, p.x[order], p.z[order], moved))
+    (s_lazy, x1, z1, moved), (s_all, x2, z2, _) = runs
+    assert s_all == 600 and 1 <= s_lazy <= 150
+    assert moved > 0.5 * 0.05                               # the column has started to fall
+    assert np.max(np.hypot(x1 - x2, z1 - z2)) < 1e-12     # never re-sorting: 1.5e-8
