@@ -267,7 +267,7 @@ class Model:
     def step(self, dt: float) -> None:
         """Advance the state by ``dt`` seconds (two force evaluations).  The particles are
         re-sorted by cell only when one has drifted more than SKIN h / 2 since the last sort
-        (every few steps in a moving flow; never in still water)."""
+        (every few steps in a moving flow, seldom in still water)."""
         p = self.particles
         half = self.half
         if self._stale(p):
