@@ -16,7 +16,6 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
 
 from coastsph import load_case
 from coastsph.probes.base import read_measurements

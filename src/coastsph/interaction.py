@@ -37,7 +37,7 @@ import numpy as np
 from numba import njit, prange
 
 from .kernels import wendland_fac, wendland_w
-from .neighbours import stencil
+from .neighbours import CELLS_PER_RADIUS, stencil
 from .terms.continuity import continuity_pair
 from .terms.density_diffusion import diffusion_pair
 from .terms.pressure import pressure_pair
@@ -53,6 +53,9 @@ MOVING = 2
 (P_H, P_ALPHA, P_NU0, P_AVISC, P_C0, P_RHO0, P_GAMMA, P_G, P_EPS, P_ETA2, P_CSDL2, P_CIDL2, P_DD,
  P_DDH) = range(14)
 N_PRM = 14
+
+# the column sweep reaches one cell column and one cell row either side: radius-wide cells
+assert CELLS_PER_RADIUS == 1, "sweep_column assumes cells one kernel radius wide"
 
 N_BLOCKS = 64   # column blocks of a force pass: fixed, so the summation order (and the result)
                 # does not depend on the thread count
