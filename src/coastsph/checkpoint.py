@@ -7,6 +7,8 @@ a plain array:
   current order (the order matters for bit-for-bit continuation);
 - ``tau``: the lagged SPS stress (txx, txz, tzz, nut) of the last force evaluation;
 - ``sort_ref``: the positions at the last cell sort (2 x N; the cell lists are rebuilt from them);
+- ``density_removals``: one row (step, time, count, x, z, rho) per removal of fluid for its
+  density (``time.remove_density_outside``; K x 6, absent in files of older versions);
 - ``scalars``: time, iteration, wall time so far, filter applications, removed count, and the
   three dt limits of the last step; ``dt_history``; ``removed_x``, ``removed_volume``;
 - ``json``: a JSON text with the schedule states, probe-recorder samples and per-probe state,
@@ -56,6 +58,7 @@ def state_arrays(sim, extra: dict) -> dict:
     arrays["removed_volume"] = np.concatenate(m.removed_volume) if m.removed_volume else np.zeros(0)
     arrays["sort_ref"] = (np.stack([m.sort_x, m.sort_z]) if m.sort_x is not None
                           else np.zeros((2, 0)))
+    arrays["density_removals"] = np.asarray(m.density_removals, dtype=np.float64).reshape(-1, 6)
     arrays["format_version"] = np.array(FORMAT_VERSION)
     arrays["json"] = np.array(json.dumps(extra))
     return arrays
@@ -132,6 +135,10 @@ def restore_model(model, arrays: dict) -> None:
     model.dt_limits = (float(s[5]), float(s[6]), float(s[7]))
     model.removed_x = [arrays["removed_x"]] if arrays["removed_x"].size else []
     model.removed_volume = [arrays["removed_volume"]] if arrays["removed_volume"].size else []
+    dr = arrays.get("density_removals")
+    rows = [tuple(r) for r in dr] if dr is not None else []
+    model.density_removals = [(int(r[0]), r[1], int(r[2]), r[3], r[4], r[5]) for r in rows]
+    model.removed_density = sum(r[2] for r in model.density_removals)
     ref = arrays.get("sort_ref")
     if ref is not None and ref.shape == (2, len(p)):
         # the cell lists of the last sort, so the run continues bit for bit

@@ -252,14 +252,19 @@ def _done(res, out) -> None:
                f"{sim.model.n} particles, wall {sim.wall_time:.1f} s -> {out}")
 
 
+# keys a resumed run may change: the stop time and the density-removal guard (logged in run.log)
+RESUMABLE_KEYS = ("end_time=", "time.remove_density_outside=", "time.remove_density_limit=")
+
+
 def _resume(run_dir: Path, sets, progress: bool) -> None:
     from .casefile import load_case
     from .runner import run_case
     if not (run_dir / "case.toml").is_file():
         _fail(f"--resume {str(run_dir)!r}: not a coastsph run folder (no case.toml)")
-    bad = [s for s in sets if not s.startswith("end_time=")]
+    bad = [s for s in sets if not s.startswith(RESUMABLE_KEYS)]
     if bad:
-        _fail(f"--set {bad[0]!r}: a resumed run can only change end_time")
+        _fail(f"--set {bad[0]!r}: a resumed run can only change "
+              + ", ".join(k.rstrip('=') for k in RESUMABLE_KEYS))
     try:
         c = load_case(run_dir / "case.toml", sets, trusted=True)
         res = run_case(c, run_dir, progress=progress, resume=True, handle_signals=True,

@@ -153,6 +153,8 @@ class Model:
         self.dampers: list = []          # damping zones (coastsph.absorption), applied after each step
         self.removed_x: list = []        # x (m) of removed fluid, one array per removal
         self.removed_volume: list = []   # their volumes per metre width (m^3/m)
+        self.removed_density = 0         # of them, fluid removed for its density (RhopOut)
+        self.density_removals: list = []  # (step, time, count, x, z, rho) per such removal
         self._apply_motions(self.particles, self.time)
 
     # ------------------------------------------------------------------ helpers

@@ -77,11 +77,22 @@ class TimeParams(StrictModel):
     cfl: float = _f(0.2, "-", "coefficient of the adaptive time-step conditions (Monaghan 1992)",
                     gt=0, le=1)
     dt_min: float = _f(1.0e-8, "s", "smallest allowed dt; a smaller one is reported as a blow-up", gt=0)
+    remove_density_outside: tuple[float, float] | None = _f(
+        None, "kg/m^3", "remove (and count) fluid particles whose density leaves this range, as "
+        "DualSPHysics' RhopOutMin/RhopOutMax (700, 1300) do; unset: a fluid density outside 0.5-2 "
+        "rho0 stops the run as a blow-up")
+    remove_density_limit: float = _f(
+        0.002, "-", "fraction of the fluid particles that may be removed for their density before "
+        "the run stops as a blow-up", gt=0, le=1)
 
     @model_validator(mode="after")
     def _dt(self):
         if self.dt_mode == "fixed" and self.dt < self.dt_min:
             raise ValueError(f"time.dt = {self.dt} s is below time.dt_min = {self.dt_min} s")
+        band = self.remove_density_outside
+        if band is not None and not (0 < band[0] < band[1]):
+            raise ValueError(f"time.remove_density_outside = {list(band)}: give [low, high] with "
+                             f"0 < low < high (kg/m^3)")
         return self
 
 

@@ -16,6 +16,7 @@ from .params import Case, ScheduleConfig
 from .probes import ProbeRecorder, make_probes
 from .schedules import IterationInterval, SpecifiedTimes, TimeInterval
 from .errors import BlowUpError
+from .particles import FLUID
 from .simulation import Simulation
 from .writers import ImageWriter, VTKWriter, scatter_particles
 
@@ -103,6 +104,10 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
     dt = case.time.dt if case.time.dt_mode == "fixed" else None
     sim = Simulation(model, stop_time=case.end_time, dt=dt, progress=progress,
                      keep_previous=out is not None)
+    if case.time.remove_density_outside is not None:
+        sim.remove_density = tuple(case.time.remove_density_outside)
+        fluid0 = int((model.particles.kind == FLUID).sum()) + model.removed
+        sim.remove_density_limit = int(case.time.remove_density_limit * fluid0)
     if restored is not None:
         sim.dt_history = list(restored[1]["dt_history"])
         sim.wall_time = float(restored[1]["scalars"][2])
@@ -173,6 +178,12 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
         if resume:
             log.write(f"resumed from {restored[0].name} at t = {model.time:.6g} s, step "
                       f"{model.iteration}\n")
+            text = case_to_toml(case)
+            if (out / "case.toml").read_text() != text:
+                (out / "case.toml").write_text(text)
+                log.write(f"case changed on resume: end_time = {case.end_time} s, "
+                          f"time.remove_density_outside = {case.time.remove_density_outside}, "
+                          f"time.remove_density_limit = {case.time.remove_density_limit}\n")
         else:
             log.write(f"coastsph {__version__}: case {case.name!r}, {model.n} particles "
                       f"({model.summary()['fluid']} fluid), spacing {case.spacing} m, h0 = "
@@ -192,6 +203,7 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
             sim.stop_requested = True
         for sig in (signal.SIGINT, signal.SIGTERM):
             old_handlers[sig] = signal.signal(sig, _stop)
+    n_dr0 = len(model.density_removals)
     t0 = time.perf_counter()
     try:
         sim.run()
@@ -215,8 +227,12 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
         if out is not None:
             wall = time.perf_counter() - t0
             _write_logs(sim, out, wall, __version__, case)
+            for st, tt, k, xx, zz, rr in model.density_removals[n_dr0:]:
+                log.write(f"removed {k} fluid particle(s) for density at step {st}, t = {tt:.6g} s "
+                          f"(worst x = {xx:.4g} m, z = {zz:.4g} m, rho = {rr:.5g} kg/m^3)\n")
             log.write(f"t = {model.time:.6g} s, {model.iteration} steps, wall {wall:.1f} s, "
-                      f"removed particles {model.removed}, stop: {sim.stop_reason or 'error'}\n")
+                      f"removed particles {model.removed} ({model.removed_density} for density), "
+                      f"stop: {sim.stop_reason or 'error'}\n")
             log.close()
     return RunResult(built, sim, out, recorder, snapshots)
 
@@ -228,14 +244,17 @@ def _write_logs(sim: Simulation, out: Path, wall: float, version: str, case: Cas
                delimiter=",", header="time_s,dt_s", comments="", fmt="%.9g")
     summary = {
         "coastsph_version": version, "case": case.name,
-        "time_s": m.time, "steps": m.iteration, "wall_s": wall, "particles": m.n,
+        "time_s": m.time, "steps": m.iteration, "particles": m.n,
+        # the time loop's wall time summed over a run and its resumes; and this process's part
+        "wall_s": sim.wall_time, "wall_s_this_session": wall,
         **{k: v for k, v in m.summary().items()},
         "dt_min_s": float(dts.min()) if dts.size else math.nan,
         "dt_median_s": float(np.median(dts)) if dts.size else math.nan,
         "dt_max_s": float(dts.max()) if dts.size else math.nan,
-        "particle_steps_per_s": m.n * m.iteration / wall if wall > 0 else math.nan,
+        "particle_steps_per_s": m.n * m.iteration / sim.wall_time if sim.wall_time > 0 else math.nan,
         "density_filter_applications": m.filter_applications,
         "removed_particles": m.removed,
+        "removed_for_density": m.removed_density,
         "stop_reason": sim.stop_reason,
         "resolved_case": json.loads(case.model_dump_json()),
     }

@@ -57,6 +57,10 @@ class Simulation:
 
     ``dt``: fixed step (s) or ``None`` for adaptive (the model's ``stable_dt``).
     ``density_band``: fluid densities outside (lo, hi) * rho0 count as a blow-up.
+    ``remove_density``: fluid particles whose density (kg/m^3) leaves this (lo, hi) range are
+    removed and counted instead (DualSPHysics' RhopOut), each removal logged in
+    ``density_removals`` as (step, time, count, x, z, rho of the worst); more than
+    ``remove_density_limit`` of them in all is a blow-up.  ``None``: no removal.
     """
 
     model: Any
@@ -67,6 +71,8 @@ class Simulation:
     check_every: int = 1
     density_band: tuple[float, float] = (0.5, 2.0)
     escape_speed_factor: float = 1.0
+    remove_density: tuple[float, float] | None = None
+    remove_density_limit: int = 0
     callbacks: list[Callback] = field(default_factory=list)
     progress: bool = False
     dt_history: list[float] = field(default_factory=list)
@@ -89,7 +95,10 @@ class Simulation:
             f"├── dt: {'adaptive, cfl = %g' % m.time_params.cfl if self.dt is None else '%g s' % self.dt}",
             f"├── stop: t = {self.stop_time} s, iteration = {self.stop_iteration},"
             f" wall = {self.wall_time_limit} s",
-            f"├── blow-up check: every {self.check_every} steps, density band {self.density_band}",
+            f"├── blow-up check: every {self.check_every} steps, density band {self.density_band}"
+            + ("" if self.remove_density is None else
+               f"; fluid outside {self.remove_density} kg/m^3 removed, at most "
+               f"{self.remove_density_limit} particles"),
             f"└── callbacks: " + (", ".join(f"{c.name} ({c.schedule})" for c in self.callbacks) or "none"),
         ]
         return "\n".join(lines)
@@ -106,6 +115,9 @@ class Simulation:
         p = m.particles
         d = m.domain
         rho0 = m.physics.rho0
+        if self.remove_density is not None:
+            self._remove_by_density()
+            p = m.particles
         args = (self.density_band[0] * rho0, self.density_band[1] * rho0, d.xmin, d.xmax, d.zmin, d.zmax)
         i, code = _first_bad(p.x, p.z, p.u, p.w, p.rho, p.kind, *args)
         if code == 3:
@@ -124,6 +136,28 @@ class Simulation:
                f"{i} ({KIND_NAMES[int(p.kind[i])]}) x = {p.x[i]:.6g} m, z = {p.z[i]:.6g} m, "
                f"u = {p.u[i]:.4g} m/s, w = {p.w[i]:.4g} m/s, rho = {p.rho[i]:.6g} kg/m^3")
         raise BlowUpError(msg, m.iteration, m.time, int(i))
+
+    def _remove_by_density(self) -> None:
+        m = self.model
+        p = m.particles
+        lo, hi = self.remove_density
+        bad = (p.kind == FLUID) & np.isfinite(p.rho) & ((p.rho < lo) | (p.rho > hi))
+        k = int(bad.sum())
+        if k == 0:
+            return
+        idx = np.nonzero(bad)[0]
+        j = idx[np.argmax(np.abs(p.rho[idx] - m.physics.rho0))]
+        event = (m.iteration, m.time, k, float(p.x[j]), float(p.z[j]), float(p.rho[j]))
+        total = m.removed_density + k
+        if total > self.remove_density_limit:
+            raise BlowUpError(
+                f"numerical blow-up at step {m.iteration}, t = {m.time:.6g} s: {total} fluid particles "
+                f"left the density range {lo:g}-{hi:g} kg/m^3, more than time.remove_density_limit "
+                f"allows ({self.remove_density_limit}); the last at particle {j} x = {p.x[j]:.6g} m, "
+                f"z = {p.z[j]:.6g} m, rho = {p.rho[j]:.6g} kg/m^3", m.iteration, m.time, int(j))
+        m.remove_particles(bad)
+        m.removed_density = total
+        m.density_removals.append(event)
 
     def _remember(self) -> None:
         p = self.model.particles

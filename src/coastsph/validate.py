@@ -98,6 +98,14 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
     if not finished:
         if not run_if_needed:
             raise FileNotFoundError(f"{run_dir}: no finished run")
+        if summary.is_file() or (run_dir / "checkpoints").is_dir():
+            # a stopped, interrupted or blown-up run: never start it again over its checkpoints
+            from .errors import ConfigError
+            why = json.loads(summary.read_text()).get("stop_reason") or "error" \
+                if summary.is_file() else "interrupted"
+            raise ConfigError(f"--run-dir {str(run_dir)!r} holds an unfinished run (stop: {why}); "
+                              f"continue it with 'coastsph run --resume {run_dir}' or give another "
+                              f"--run-dir")
         from .runner import run_case
         run_case(case, run_dir, progress=progress)
     s = json.loads(summary.read_text())
@@ -108,7 +116,15 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
              "| run | value |", "|---|---|",
              f"| spacing | {case.spacing} m |", f"| particles | {s['particles']} ({s['fluid']} fluid) |",
              f"| simulated time | {s['time_s']:.4g} s |", f"| steps | {s['steps']} |",
-             f"| wall time | {s['wall_s']:.0f} s |", f"| coastsph | {s['coastsph_version']} |", ""]
+             f"| wall time | {s['wall_s']:.0f} s |", f"| coastsph | {s['coastsph_version']} |",
+             f"| fluid removed | {s.get('removed_particles', 0)} particles, "
+             f"{s.get('removed_for_density', 0)} of them for their density |", ""]
+    log = run_dir / "run.log"
+    changes = [ln for ln in log.read_text().splitlines()
+               if ln.startswith(("resumed from", "case changed on resume", "removed "))] \
+        if log.is_file() else []
+    if changes:
+        lines += ["From the run log:", ""] + [f"- {ln}" for ln in changes] + [""]
     with xr.open_dataset(run_dir / "probes.nc") as ds:
         ds = ds.load()
     shift, how = clock_shift(case, ds)

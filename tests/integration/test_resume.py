@@ -156,3 +156,24 @@ def test_blow_up_stops_with_one_line_and_keeps_checkpoint_and_state_before(tmp_p
     assert ck and checkpoint.read(ck[0])
     assert (out / "vtk" / "before_blowup_00000.vtu").is_file()
     assert "blow-up" in (out / "run.log").read_text()
+
+
+def test_resume_may_turn_on_density_removal_but_not_change_the_physics(tmp_path):
+    """The density-removal guard (time.remove_density_outside) may be set on a resumed run; it
+    is written to case.toml and run.log.  Any other key is a one-line error."""
+    from typer.testing import CliRunner
+    from coastsph.cli import app
+    out = tmp_path / "guard"
+    r = CliRunner().invoke(app, ["run", *ARGS, "--set", "end_time=0.1", "--out", str(out)])
+    assert r.exit_code == 0, r.output
+    r = CliRunner().invoke(app, ["run", "--resume", str(out), "--set", "physics.xsph_eps=0.0"])
+    assert r.exit_code == 2 and "physics.xsph_eps" in r.stderr and "end_time" in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1
+    r = CliRunner().invoke(app, ["run", "--resume", str(out), "--no-progress", "--set", "end_time=0.15",
+                                 "--set", "time.remove_density_outside=[700.0, 1300.0]"])
+    assert r.exit_code == 0, r.output
+    import tomllib
+    assert tomllib.loads((out / "case.toml").read_text())["time"]["remove_density_outside"] == [700.0, 1300.0]
+    log = (out / "run.log").read_text()
+    assert "case changed on resume" in log and "(700.0, 1300.0)" in log
+    assert "fluid outside (700.0, 1300.0) kg/m^3 removed" in log

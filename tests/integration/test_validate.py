@@ -22,6 +22,19 @@ def test_validate_dambreak_writes_a_report_and_reuses_the_run(tmp_path):
     assert r.returncode == 0 and (run_dir / "probes.nc").stat().st_mtime == mtime   # reused
 
 
+def test_validate_never_restarts_an_unfinished_run_over_its_checkpoints(tmp_path):
+    run_dir = tmp_path / "run"
+    (run_dir / "checkpoints").mkdir(parents=True)
+    (run_dir / "checkpoints" / "ckpt_0000000100.npz").write_bytes(b"state")
+    (run_dir / "summary.json").write_text('{"stop_reason": ""}')
+    r = subprocess.run(CMD + ["validate", "dambreak", "--run-dir", str(run_dir), "--no-progress"],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1
+    assert "unfinished run (stop: error)" in r.stderr and "--resume" in r.stderr
+    assert (run_dir / "checkpoints" / "ckpt_0000000100.npz").read_bytes() == b"state"
+    assert sorted(f.name for f in run_dir.iterdir()) == ["checkpoints", "summary.json"]
+
+
 def test_every_builtin_case_builds_and_runs_a_few_steps():
     from coastsph import Simulation, build, load_case
     from coastsph.casefile import builtin_cases
