@@ -165,6 +165,24 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
                 lines.append(f"| {name} | {var} | {a.A_r:.3f} | {a.P_d:.3f} | {a.rmse:.4f} | "
                              f"{a.correlation:.3f} | {a.n} |")
         lines.append("")
+    no_data = [p for p in case.probes if not p.data]
+    if no_data:
+        # probes with nothing to compare against: their series as they are
+        fig, axes = plt.subplots(len(no_data), 1, figsize=(8, 1.5 * len(no_data) + 0.6),
+                                 squeeze=False, sharex=True, dpi=90)
+        for ax, p in zip(axes[:, 0], no_data):
+            try:
+                t, y, var, units = _series(ds, p)
+            except KeyError:
+                continue
+            ax.plot(t, y, lw=0.8)
+            ax.set_ylabel(f"{p.name}\n{var} ({units})", fontsize=7)
+            ax.tick_params(labelsize=7)
+        axes[-1, 0].set_xlabel("t (s), run clock")
+        fig.tight_layout()
+        fig.savefig(report_dir / "series.png")
+        plt.close(fig)
+        lines += ["Probes without measurements (run clock):", "", "![series](series.png)", ""]
     # regular waves: heights, harmonics, reflection and transmission over the last whole periods
     wm = case.wavemaker
     if wm is not None and wm.wave == "regular" and "eta" in ds:

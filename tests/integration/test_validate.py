@@ -17,6 +17,7 @@ def test_validate_dambreak_writes_a_report_and_reuses_the_run(tmp_path):
     md = (rep / "report.md").read_text()
     assert "| front | front |" in md and "peak horizontal force" in md and "| particles |" in md
     assert (rep / "gauges.png").stat().st_size > 10_000 and (rep / "snapshots.png").is_file()
+    assert (rep / "series.png").stat().st_size > 10_000 and "![series](series.png)" in md  # the force
     mtime = (run_dir / "probes.nc").stat().st_mtime
     r = subprocess.run(CMD + args, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0 and (run_dir / "probes.nc").stat().st_mtime == mtime   # reused
