@@ -51,7 +51,7 @@ def state_arrays(sim, extra: dict) -> dict:
     F = m.F
     arrays = {f"p_{k}": getattr(p, k) for k in FIELDS}
     arrays["tau"] = np.stack([F.txx, F.txz, F.tzz, F.nut])
-    arrays["scalars"] = np.array([m.time, m.iteration, sim.wall_time, m.filter_applications,
+    arrays["scalars"] = np.array([m.time, m.iteration, sim.elapsed_wall(), m.filter_applications,
                                   m.removed, *m.dt_limits], dtype=np.float64)
     arrays["dt_history"] = np.asarray(sim.dt_history, dtype=np.float64)
     arrays["removed_x"] = np.concatenate(m.removed_x) if m.removed_x else np.zeros(0)

@@ -223,6 +223,8 @@ def validate(case: str = typer.Argument(..., help=CASE_HELP),
                                                     "create (default runs/<name>)"),
              out: Optional[Path] = typer.Option(None, "--out", "-o", help="report folder (default "
                                                 "RUN_DIR/report)"),
+             unfinished: bool = typer.Option(False, "--unfinished", help="report a run that "
+                                             "stopped early (blow-up, signal) as far as it got"),
              progress: bool = typer.Option(True, "--progress/--no-progress")) -> None:
     """Run a case (or reuse a finished run) and write a report against its measured data."""
     from .validate import validate as do
@@ -230,7 +232,7 @@ def validate(case: str = typer.Argument(..., help=CASE_HELP),
     run_dir = run_dir or Path("runs") / c.name
     out = out or run_dir / "report"
     try:
-        rows = do(c, run_dir, out, progress=progress)
+        rows = do(c, run_dir, out, progress=progress, unfinished=unfinished)
     except BlowUpError as e:
         _fail(str(e), 3)
     except (ConfigError, FileNotFoundError) as e:

@@ -137,6 +137,11 @@ class Simulation:
                f"u = {p.u[i]:.4g} m/s, w = {p.w[i]:.4g} m/s, rho = {p.rho[i]:.6g} kg/m^3")
         raise BlowUpError(msg, m.iteration, m.time, int(i))
 
+    def elapsed_wall(self) -> float:
+        """Wall time (s) of the time loop so far, over this run and the runs it resumes."""
+        start = getattr(self, "_run_start", None)
+        return self.wall_time + (_time.perf_counter() - start if start is not None else 0.0)
+
     def _remove_by_density(self) -> None:
         m = self.model
         p = m.particles
@@ -196,6 +201,7 @@ class Simulation:
         m = self.model
         self.check()
         start = _time.perf_counter()
+        self._run_start = start
         progress = None
         if self.progress:
             progress = _Progress(m.time, self.stop_time)
@@ -227,6 +233,7 @@ class Simulation:
             self.check()
         finally:
             self.wall_time += _time.perf_counter() - start
+            self._run_start = None
             if progress is not None:
                 progress.close()
             for c in self.callbacks:

@@ -11,6 +11,7 @@ The one shift found is applied to every probe; the report states it.
 from __future__ import annotations
 
 import json
+import re
 import math
 from pathlib import Path
 
@@ -23,6 +24,15 @@ def _data(p) -> np.ndarray | None:
     """The probe's measurements on the data's own clock (scaled to SI)."""
     from .probes.base import read_measurements
     return read_measurements(p.data, p.data_scale) if p.data else None
+
+
+def _save_small(fig, path: Path) -> None:
+    """Save a report figure as a 256-colour PNG (a third of the size, for committed reports)."""
+    fig.savefig(path)
+    from PIL import Image
+    with Image.open(path) as im:
+        small = im.convert("RGB").quantize(colors=256, method=Image.Quantize.MEDIANCUT)
+    small.save(path, optimize=True)
 
 
 def _series(ds, probe) -> tuple[np.ndarray, np.ndarray, str, str]:
@@ -83,8 +93,10 @@ def built_structures(case):
     return [structure_polygon(s_, case) for s_ in case.structures]
 
 
-def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, progress=False):
-    """Write ``report_dir/report.md`` and its figures; returns the table rows."""
+def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, progress=False,
+             unfinished: bool = False):
+    """Write ``report_dir/report.md`` and its figures; returns the table rows.  ``unfinished``:
+    report a run that stopped early (a blow-up, a signal) as far as it got, saying so at the top."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -95,7 +107,10 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
     run_dir = Path(run_dir)
     summary = run_dir / "summary.json"
     finished = summary.is_file() and json.loads(summary.read_text()).get("stop_reason") == "stop_time"
-    if not finished:
+    partial = None
+    if not finished and unfinished and summary.is_file() and (run_dir / "probes.nc").is_file():
+        partial = json.loads(summary.read_text())
+    elif not finished:
         if not run_if_needed:
             raise FileNotFoundError(f"{run_dir}: no finished run")
         if summary.is_file() or (run_dir / "checkpoints").is_dir():
@@ -104,15 +119,22 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
             why = json.loads(summary.read_text()).get("stop_reason") or "error" \
                 if summary.is_file() else "interrupted"
             raise ConfigError(f"--run-dir {str(run_dir)!r} holds an unfinished run (stop: {why}); "
-                              f"continue it with 'coastsph run --resume {run_dir}' or give another "
-                              f"--run-dir")
+                              f"continue it with 'coastsph run --resume {run_dir}', report it as "
+                              f"far as it got with --unfinished, or give another --run-dir")
         from .runner import run_case
         run_case(case, run_dir, progress=progress)
     s = json.loads(summary.read_text())
     report_dir = Path(report_dir)
     report_dir.mkdir(parents=True, exist_ok=True)
     rows = []
-    lines = [f"# Validation: {case.name}", "", case.description, "", f"Source: {case.source}", "",
+    lines = [f"# Validation: {case.name}", "", case.description, "", f"Source: {case.source}", ""]
+    if partial is not None:
+        last = [ln for ln in (run_dir / "run.log").read_text().splitlines()
+                if ln.startswith(("blow-up:", "stopped:"))] if (run_dir / "run.log").is_file() else []
+        lines += [f"**Unfinished run: it stopped at t = {partial['time_s']:.4g} s of "
+                  f"{case.end_time:g} s (stop: {partial.get('stop_reason') or 'error'}).** "
+                  f"Everything below covers the simulated time only." + (f" {last[-1]}" if last else ""), ""]
+    lines += [
              "| run | value |", "|---|---|",
              f"| spacing | {case.spacing} m |", f"| particles | {s['particles']} ({s['fluid']} fluid) |",
              f"| simulated time | {s['time_s']:.4g} s |", f"| steps | {s['steps']} |",
@@ -120,9 +142,17 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
              f"| fluid removed | {s.get('removed_particles', 0)} particles, "
              f"{s.get('removed_for_density', 0)} of them for their density |", ""]
     log = run_dir / "run.log"
-    changes = [ln for ln in log.read_text().splitlines()
-               if ln.startswith(("resumed from", "case changed on resume", "removed "))] \
-        if log.is_file() else []
+    text = log.read_text().splitlines() if log.is_file() else []
+    changes = [ln for ln in text if ln.startswith(("resumed from", "case changed on resume"))]
+    removals = [re.search(r"removed (\d+) .* t = ([0-9.eE+-]+) s \(worst x = ([0-9.eE+-]+) m", ln)
+                for ln in text if ln.startswith("removed ") and "for density" in ln]
+    removals = [(int(r[1]), float(r[2]), float(r[3])) for r in removals if r]
+    if removals:
+        n = sum(r[0] for r in removals)
+        xs_r = np.array([r[2] for r in removals])
+        changes.append(f"{n} fluid particles removed for their density in {len(removals)} events, "
+                       f"t = {removals[0][1]:.3f}-{removals[-1][1]:.3f} s, x = {xs_r.min():.2f}-"
+                       f"{xs_r.max():.2f} m (each in run.log)")
     if changes:
         lines += ["From the run log:", ""] + [f"- {ln}" for ln in changes] + [""]
     with xr.open_dataset(run_dir / "probes.nc") as ds:
@@ -154,7 +184,7 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
             ax.set_xlim(max(t[0], td[0]), min(t[-1], td[-1]) if td[-1] > t[0] else t[-1])
         axes[-1, 0].set_xlabel("t (s), run clock")
         fig.tight_layout()
-        fig.savefig(report_dir / "gauges.png")
+        _save_small(fig, report_dir / "gauges.png")
         plt.close(fig)
         lines += ["![gauges](gauges.png)", "", "| probe | quantity | A_r | P_d | RMSE | r | samples |",
                   "|---|---|---|---|---|---|---|"]
@@ -180,7 +210,7 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
             ax.tick_params(labelsize=7)
         axes[-1, 0].set_xlabel("t (s), run clock")
         fig.tight_layout()
-        fig.savefig(report_dir / "series.png")
+        _save_small(fig, report_dir / "series.png")
         plt.close(fig)
         lines += ["Probes without measurements (run clock):", "", "![series](series.png)", ""]
     # regular waves: heights, harmonics, reflection and transmission over the last whole periods
@@ -272,7 +302,7 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
             axes[i, 1].plot(xc, top, "b-", lw=0.8)
             axes[i, 1].set_title("free surface (top of the water)", fontsize=8)
         fig.tight_layout()
-        fig.savefig(report_dir / "snapshots.png")
+        _save_small(fig, report_dir / "snapshots.png")
         plt.close(fig)
         lines += ["![snapshots](snapshots.png)", ""]
     (report_dir / "report.md").write_text("\n".join(lines) + "\n")

@@ -177,3 +177,9 @@ def test_resume_may_turn_on_density_removal_but_not_change_the_physics(tmp_path)
     log = (out / "run.log").read_text()
     assert "case changed on resume" in log and "(700.0, 1300.0)" in log
     assert "fluid outside (700.0, 1300.0) kg/m^3 removed" in log
+    # the wall time carries over the resume: the checkpoint holds the loop's time so far
+    import json
+    from coastsph import checkpoint
+    first = checkpoint.read(sorted((out / "checkpoints").glob("ckpt_*.npz"))[0])["scalars"][2]
+    summary = json.loads((out / "summary.json").read_text())
+    assert 0 < first and summary["wall_s"] > summary["wall_s_this_session"] > 0

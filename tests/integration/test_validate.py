@@ -16,8 +16,8 @@ def test_validate_dambreak_writes_a_report_and_reuses_the_run(tmp_path):
     assert "front" in r.stdout and "A_r" in r.stdout
     md = (rep / "report.md").read_text()
     assert "| front | front |" in md and "peak horizontal force" in md and "| particles |" in md
-    assert (rep / "gauges.png").stat().st_size > 10_000 and (rep / "snapshots.png").is_file()
-    assert (rep / "series.png").stat().st_size > 10_000 and "![series](series.png)" in md  # the force
+    assert (rep / "gauges.png").stat().st_size > 3_000 and (rep / "snapshots.png").is_file()
+    assert (rep / "series.png").stat().st_size > 3_000 and "![series](series.png)" in md  # the force
     mtime = (run_dir / "probes.nc").stat().st_mtime
     r = subprocess.run(CMD + args, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0 and (run_dir / "probes.nc").stat().st_mtime == mtime   # reused
@@ -34,6 +34,22 @@ def test_validate_never_restarts_an_unfinished_run_over_its_checkpoints(tmp_path
     assert "unfinished run (stop: error)" in r.stderr and "--resume" in r.stderr
     assert (run_dir / "checkpoints" / "ckpt_0000000100.npz").read_bytes() == b"state"
     assert sorted(f.name for f in run_dir.iterdir()) == ["checkpoints", "summary.json"]
+
+
+def test_validate_unfinished_reports_a_blown_up_run_as_far_as_it_got(tmp_path):
+    run_dir, rep = tmp_path / "run", tmp_path / "rep"
+    r = subprocess.run(CMD + ["run", "dambreak", "--set", "spacing=0.05", "--set", "end_time=0.5",
+                              "--fixed-dt", "0.004", "--out", str(run_dir), "--no-progress"],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 3, r.stderr                    # a fixed dt far above the limit
+    args = ["validate", "dambreak", "--set", "spacing=0.05", "--set", "end_time=0.5",
+            "--run-dir", str(run_dir), "--out", str(rep), "--no-progress"]
+    r = subprocess.run(CMD + args, capture_output=True, text=True, timeout=600)
+    assert r.returncode == 2 and "--unfinished" in r.stderr
+    r = subprocess.run(CMD + args + ["--unfinished"], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    md = (rep / "report.md").read_text()
+    assert "**Unfinished run: it stopped at t =" in md and "blow-up: numerical blow-up at step" in md
 
 
 def test_every_builtin_case_builds_and_runs_a_few_steps():
