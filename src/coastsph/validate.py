@@ -158,9 +158,11 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
     with xr.open_dataset(run_dir / "probes.nc") as ds:
         ds = ds.load()
     shift, how = clock_shift(case, ds)
-    lines += [f"Clock: data times are shifted by {'each probe' + chr(39) + 's data_time_shift' if shift is None else f'{shift:+.3f} s'} "
-              f"({how}).", ""]
     with_data = [p for p in case.probes if p.data]
+    if with_data and shift is None:
+        lines += ["Clock: data times are shifted by each probe's data_time_shift.", ""]
+    elif with_data:
+        lines += [f"Clock: data times are shifted by {shift:+.3f} s ({how}).", ""]
     if with_data:
         fig, axes = plt.subplots(len(with_data), 1, figsize=(8, 2.0 * len(with_data) + 0.6),
                                  squeeze=False, dpi=100)
