@@ -365,6 +365,8 @@ class ValidationConfig(StrictModel):
                                      "snapshots and free-surface profiles")
     window: list[float] | None = _f(None, "s", "[t0, t1] on the data clock compared in the A_r/P_d "
                                     "table (default: the whole overlap)", min_length=2, max_length=2)
+    periods: int = _f(6, "-", "regular waves: the wave heights, harmonics, Kr, Kt and overtopping "
+                      "per wave are taken over the run's last this many whole periods", ge=2, le=100)
 
 
 class Case(StrictModel):

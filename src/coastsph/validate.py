@@ -221,7 +221,7 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
         from .waves import separate, zero_crossing
         T = wm.period
         t = ds.time.values
-        nper = int(min(6, (t[-1] - 4 * T) // T))
+        nper = int(min(case.validation.periods, (t[-1] - 4 * T) // T))
         if nper >= 2:
             t0 = t[-1] - nper * T
             w = t >= t0 - 1e-9
