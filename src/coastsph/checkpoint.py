@@ -136,9 +136,8 @@ def restore_model(model, arrays: dict) -> None:
     model.removed_x = [arrays["removed_x"]] if arrays["removed_x"].size else []
     model.removed_volume = [arrays["removed_volume"]] if arrays["removed_volume"].size else []
     dr = arrays.get("density_removals")
-    rows = [tuple(r) for r in dr] if dr is not None else []
-    model.density_removals = [(int(r[0]), r[1], int(r[2]), r[3], r[4], r[5]) for r in rows]
-    model.removed_density = sum(r[2] for r in model.density_removals)
+    model.density_removals = [(int(r[0]), float(r[1]), int(r[2]), float(r[3]), float(r[4]), float(r[5]))
+                              for r in (dr if dr is not None else ())]
     ref = arrays.get("sort_ref")
     if ref is not None and ref.shape == (2, len(p)):
         # the cell lists of the last sort, so the run continues bit for bit

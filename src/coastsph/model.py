@@ -153,8 +153,8 @@ class Model:
         self.dampers: list = []          # damping zones (coastsph.absorption), applied after each step
         self.removed_x: list = []        # x (m) of removed fluid, one array per removal
         self.removed_volume: list = []   # their volumes per metre width (m^3/m)
-        self.removed_density = 0         # of them, fluid removed for its density (RhopOut)
-        self.density_removals: list = []  # (step, time, count, x, z, rho) per such removal
+        self.density_removals: list = []  # (step, time, count, x, z, rho) per removal of fluid
+                                          # for its density (RhopOut)
         self._apply_motions(self.particles, self.time)
 
     # ------------------------------------------------------------------ helpers
@@ -329,6 +329,11 @@ class Model:
         return k
 
     # ------------------------------------------------------------------ diagnostics
+    @property
+    def removed_density(self) -> int:
+        """Fluid particles removed so far for their density (part of ``removed``)."""
+        return sum(r[2] for r in self.density_removals)
+
     def fluid_mass(self) -> float:
         p = self.particles
         return float(p.mass[p.kind == FLUID].sum())

@@ -81,6 +81,7 @@ class Simulation:
     stop_requested: bool = False     # set by a signal handler: stop after the current step
     keep_previous: bool = False      # keep a copy of the state before each step (for blow-ups)
     previous: Any = None
+    _run_start: float | None = field(default=None, repr=False)   # perf_counter() while running
 
     def add_callback(self, func, schedule, name="callback", finalize=None):
         self.callbacks.append(Callback(func, schedule, name, finalize))
@@ -139,7 +140,7 @@ class Simulation:
 
     def elapsed_wall(self) -> float:
         """Wall time (s) of the time loop so far, over this run and the runs it resumes."""
-        start = getattr(self, "_run_start", None)
+        start = self._run_start
         return self.wall_time + (_time.perf_counter() - start if start is not None else 0.0)
 
     def _remove_by_density(self) -> None:
@@ -161,7 +162,6 @@ class Simulation:
                 f"allows ({self.remove_density_limit}); the last at particle {j} x = {p.x[j]:.6g} m, "
                 f"z = {p.z[j]:.6g} m, rho = {p.rho[j]:.6g} kg/m^3", m.iteration, m.time, int(j))
         m.remove_particles(bad)
-        m.removed_density = total
         m.density_removals.append(event)
 
     def _remember(self) -> None:
