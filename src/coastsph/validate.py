@@ -11,7 +11,6 @@ The one shift found is applied to every probe; the report states it.
 from __future__ import annotations
 
 import json
-import re
 import math
 from pathlib import Path
 
@@ -106,33 +105,32 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
     from .writers import scatter_particles
     run_dir = Path(run_dir)
     summary = run_dir / "summary.json"
-    finished = summary.is_file() and json.loads(summary.read_text()).get("stop_reason") == "stop_time"
-    partial = None
-    if not finished and unfinished and summary.is_file() and (run_dir / "probes.nc").is_file():
-        partial = json.loads(summary.read_text())
-    elif not finished:
+    s = json.loads(summary.read_text()) if summary.is_file() else None
+    stop = s.get("stop_reason") if s is not None else None
+    partial = unfinished and s is not None and stop != "stop_time" and (run_dir / "probes.nc").is_file()
+    if stop != "stop_time" and not partial:
         if not run_if_needed:
             raise FileNotFoundError(f"{run_dir}: no finished run")
-        if summary.is_file() or (run_dir / "checkpoints").is_dir():
+        if s is not None or (run_dir / "checkpoints").is_dir():
             # a stopped, interrupted or blown-up run: never start it again over its checkpoints
             from .errors import ConfigError
-            why = json.loads(summary.read_text()).get("stop_reason") or "error" \
-                if summary.is_file() else "interrupted"
+            why = (stop or "error") if s is not None else "interrupted"
             raise ConfigError(f"--run-dir {str(run_dir)!r} holds an unfinished run (stop: {why}); "
                               f"continue it with 'coastsph run --resume {run_dir}', report it as "
                               f"far as it got with --unfinished, or give another --run-dir")
         from .runner import run_case
         run_case(case, run_dir, progress=progress)
-    s = json.loads(summary.read_text())
+        s = json.loads(summary.read_text())
+    log = run_dir / "run.log"
+    text = log.read_text().splitlines() if log.is_file() else []
     report_dir = Path(report_dir)
     report_dir.mkdir(parents=True, exist_ok=True)
     rows = []
     lines = [f"# Validation: {case.name}", "", case.description, "", f"Source: {case.source}", ""]
-    if partial is not None:
-        last = [ln for ln in (run_dir / "run.log").read_text().splitlines()
-                if ln.startswith(("blow-up:", "stopped:"))] if (run_dir / "run.log").is_file() else []
-        lines += [f"**Unfinished run: it stopped at t = {partial['time_s']:.4g} s of "
-                  f"{case.end_time:g} s (stop: {partial.get('stop_reason') or 'error'}).** "
+    if partial:
+        last = [ln for ln in text if ln.startswith(("blow-up:", "stopped:"))]
+        lines += [f"**Unfinished run: it stopped at t = {s['time_s']:.4g} s of "
+                  f"{case.end_time:g} s (stop: {stop or 'error'}).** "
                   f"Everything below covers the simulated time only." + (f" {last[-1]}" if last else ""), ""]
     lines += [
              "| run | value |", "|---|---|",
@@ -141,18 +139,13 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
              f"| wall time | {s['wall_s']:.0f} s |", f"| coastsph | {s['coastsph_version']} |",
              f"| fluid removed | {s.get('removed_particles', 0)} particles, "
              f"{s.get('removed_for_density', 0)} of them for their density |", ""]
-    log = run_dir / "run.log"
-    text = log.read_text().splitlines() if log.is_file() else []
     changes = [ln for ln in text if ln.startswith(("resumed from", "case changed on resume"))]
-    removals = [re.search(r"removed (\d+) .* t = ([0-9.eE+-]+) s \(worst x = ([0-9.eE+-]+) m", ln)
-                for ln in text if ln.startswith("removed ") and "for density" in ln]
-    removals = [(int(r[1]), float(r[2]), float(r[3])) for r in removals if r]
+    removals = s.get("density_removals", [])     # (step, time, count, x, z, rho) per removal
     if removals:
-        n = sum(r[0] for r in removals)
-        xs_r = np.array([r[2] for r in removals])
-        changes.append(f"{n} fluid particles removed for their density in {len(removals)} events, "
-                       f"t = {removals[0][1]:.3f}-{removals[-1][1]:.3f} s, x = {xs_r.min():.2f}-"
-                       f"{xs_r.max():.2f} m (each in run.log)")
+        xs_r = [r[3] for r in removals]
+        changes.append(f"{sum(r[2] for r in removals)} fluid particles removed for their density in "
+                       f"{len(removals)} events, t = {removals[0][1]:.3f}-{removals[-1][1]:.3f} s, "
+                       f"x = {min(xs_r):.2f}-{max(xs_r):.2f} m (each in run.log)")
     if changes:
         lines += ["From the run log:", ""] + [f"- {ln}" for ln in changes] + [""]
     with xr.open_dataset(run_dir / "probes.nc") as ds:

@@ -74,6 +74,7 @@ def test_case_key_turns_removal_on_in_a_run_and_it_is_logged(tmp_path):
     run_case(case, tmp_path / "run", built=built, vtk=False)
     summary = json.loads((tmp_path / "run" / "summary.json").read_text())
     assert summary["removed_for_density"] == 1 and summary["stop_reason"] == "stop_time"
+    assert [r[:3] for r in summary["density_removals"]] == [[0, 0.0, 1]]
     assert "removed 1 fluid particle(s) for density at step 0" in (tmp_path / "run" / "run.log").read_text()
 
 
