@@ -13,6 +13,8 @@ import matplotlib.pyplot as plt
 import meshio
 import numpy as np
 
+from coastsph.validate import save_report_figure
+
 run, out = Path(sys.argv[1]), Path(sys.argv[2])
 times = [15.0, 15.3, 15.6, 16.0]
 fig, axes = plt.subplots(len(times), 1, figsize=(8, 1.9 * len(times) + 0.4), dpi=90, sharex=True)
@@ -32,9 +34,4 @@ for ax, t in zip(axes, times):
     ax.set_ylabel("z (m)", fontsize=8)
 axes[-1].set_xlabel("x (m); the toe is at x = 4.4 m", fontsize=8)
 fig.colorbar(sc, ax=axes, shrink=0.6, label="density (kg/m^3)")
-fig.savefig(out, bbox_inches="tight")
-from PIL import Image  # noqa: E402  (a 256-colour PNG for the repository)
-
-with Image.open(out) as im:
-    small = im.convert("RGB").quantize(colors=256)
-small.save(out, optimize=True)
+save_report_figure(fig, out, bbox_inches="tight")

@@ -25,9 +25,9 @@ def _data(p) -> np.ndarray | None:
     return read_measurements(p.data, p.data_scale) if p.data else None
 
 
-def _save_small(fig, path: Path) -> None:
+def save_report_figure(fig, path: Path, **savefig_kw) -> None:
     """Save a report figure as a 256-colour PNG (a third of the size, for committed reports)."""
-    fig.savefig(path)
+    fig.savefig(path, **savefig_kw)
     from PIL import Image
     with Image.open(path) as im:
         small = im.convert("RGB").quantize(colors=256, method=Image.Quantize.MEDIANCUT)
@@ -179,7 +179,7 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
             ax.set_xlim(max(t[0], td[0]), min(t[-1], td[-1]) if td[-1] > t[0] else t[-1])
         axes[-1, 0].set_xlabel("t (s), run clock")
         fig.tight_layout()
-        _save_small(fig, report_dir / "gauges.png")
+        save_report_figure(fig, report_dir / "gauges.png")
         plt.close(fig)
         lines += ["![gauges](gauges.png)", "", "| probe | quantity | A_r | P_d | RMSE | r | samples |",
                   "|---|---|---|---|---|---|---|"]
@@ -205,7 +205,7 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
             ax.tick_params(labelsize=7)
         axes[-1, 0].set_xlabel("t (s), run clock")
         fig.tight_layout()
-        _save_small(fig, report_dir / "series.png")
+        save_report_figure(fig, report_dir / "series.png")
         plt.close(fig)
         lines += ["Probes without measurements (run clock):", "", "![series](series.png)", ""]
     # regular waves: heights, harmonics, reflection and transmission over the last whole periods
@@ -297,7 +297,7 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
             axes[i, 1].plot(xc, top, "b-", lw=0.8)
             axes[i, 1].set_title("free surface (top of the water)", fontsize=8)
         fig.tight_layout()
-        _save_small(fig, report_dir / "snapshots.png")
+        save_report_figure(fig, report_dir / "snapshots.png")
         plt.close(fig)
         lines += ["![snapshots](snapshots.png)", ""]
     (report_dir / "report.md").write_text("\n".join(lines) + "\n")
