@@ -13,6 +13,7 @@ import matplotlib.pyplot as plt
 import meshio
 import numpy as np
 
+from coastsph.particles import FLUID
 from coastsph.validate import save_report_figure
 
 run, out = Path(sys.argv[1]), Path(sys.argv[2])
@@ -24,9 +25,9 @@ for ax, t in zip(axes, times):
     rho, kind = m.point_data["density"], m.point_data["kind"]
     u = m.point_data["velocity"]
     view = (x > 3.9) & (x < 4.7) & (z < 0.25)
-    fl = view & (kind == 0)
+    fl = view & (kind == FLUID)
     sc = ax.scatter(x[fl], z[fl], c=rho[fl], s=4, cmap="coolwarm", vmin=900, vmax=1100)
-    ax.scatter(x[view & (kind != 0)], z[view & (kind != 0)], c="0.4", s=3)
+    ax.scatter(x[view & (kind != FLUID)], z[view & (kind != FLUID)], c="0.4", s=3)
     speed = np.hypot(u[fl, 0], u[fl, 2])
     ax.set_title(f"t = {t:.1f} s: fluid density {rho[fl].min():.0f}-{rho[fl].max():.0f} kg/m^3, "
                  f"fastest {speed.max():.1f} m/s", fontsize=8)

@@ -14,12 +14,14 @@ from dataclasses import dataclass
 
 from numba import njit, prange
 
+from .particles import FLUID
+
 
 @njit(parallel=True, cache=True)
 def _damp(x, u, w, kind, x0, x1, rate_dt):
     inv = 1.0 / (x1 - x0)
     for i in prange(x.shape[0]):
-        if kind[i] != 0 or x[i] <= x0:
+        if kind[i] != FLUID or x[i] <= x0:
             continue
         s = (x[i] - x0) * inv
         if s > 1.0:

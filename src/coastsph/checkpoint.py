@@ -124,7 +124,7 @@ def restore_model(model, arrays: dict) -> None:
     from .particles import Particles
     p = Particles(**{k: np.ascontiguousarray(arrays[f"p_{k}"]) for k in FIELDS})
     model.particles = p
-    model._alloc()
+    model.allocate_work_arrays()
     tau = arrays["tau"]
     model.F.txx, model.F.txz, model.F.tzz, model.F.nut = (np.ascontiguousarray(a) for a in tau)
     s = arrays["scalars"]

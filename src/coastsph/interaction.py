@@ -1,8 +1,21 @@
 """The fused neighbour loops of one force evaluation.
 
-:func:`build_interaction` is a small factory: the model options (viscosity kind, SPS on/off,
-XSPH on/off, density diffusion on/off) are closure constants, so Numba compiles one specialised
-loop per combination with dead branches removed, and caches each on disk.
+:func:`build_interaction` is a small factory: the model options (:class:`Options`: viscosity
+kind, SPS on/off and lagged, XSPH, density diffusion, artificial pressure) are closure constants,
+so Numba compiles one specialised loop per combination with dead branches removed, and caches
+each on disk.  :class:`Options` is the cache key.
+
+Arrays travel in a few named groups (Numba named tuples), not as dozens of positional arguments:
+
+- :class:`ParticleArrays` - the state a force evaluation reads (x, z, u, w, rho, mass, kind);
+- :class:`PressureArrays` - p, p/rho^2 and 1/rho^2 from the equation of state;
+- :class:`Stress` - the SPS stress (txx, txz, tzz) and eddy viscosity nut;
+- :class:`CellList` - the cell-sorted index (cell_start) and the grid it refers to;
+- :class:`Rates` - what the force pass returns: accelerations, density rate, XSPH velocity and
+  the largest |h u.r / (r^2 + eta^2)| per particle (for the time step).
+
+Scalar parameters travel in one float64 array built by :func:`pack_params` (indexed by the
+``P_*`` constants below); the model and the tests both build it there.
 
 The force pass walks each neighbour pair once (``sweep_column``): every term of the paper's
 equations is m_b x (a scalar symmetric in a, b) x (a vector antisymmetric in a, b), or for
@@ -10,34 +23,38 @@ continuity and the velocity gradient m_b x (a product symmetric in a, b), so the
 contribution to b is the same expression with m_a in place of m_b (and the sign of the vector
 flipped).  The term functions of :mod:`coastsph.terms` are called with unit mass and the two
 masses applied here; a new term must have that form (or go into a gather loop like
-:func:`sps_pass`).  Race-free in parallel: the particles are sorted by cell column; a column
+``sps_pass``).  Race-free in parallel: the particles are sorted by cell column; a column
 sweep touches only its own column and the next, so the columns are cut into ``N_BLOCKS``
 blocks of about equal work (:func:`column_blocks`), the blocks are swept in
 parallel except their last columns, and then the last columns are swept in parallel.  The
 blocks do not depend on the thread count, so neither does the summation order nor the result.
-Walking each pair once halves the kernel and term evaluations of the former gather loop
-(measured in benchmarks/throughput.py, README "Performance").
 
 Two passes per force evaluation when SPS is on and not lagged:
-1. :func:`sps_pass` (a gather loop) - velocity gradient (Eq. 9) of every fluid particle from its
+1. ``sps_pass`` (a gather loop) - velocity gradient (Eq. 9) of every fluid particle from its
    fluid neighbours and the SPS stress tau (Eq. 7-8);
 2. the force pass - continuity (Eq. 12), pressure (Eq. 5), viscosity (Eq. 6 or Monaghan),
-   SPS divergence (Eq. 10), XSPH (Eq. 11) and the time-step criteria.
+   SPS divergence (Eq. 10), XSPH (Eq. 11), the optional terms and the time-step criteria.
 With ``sps_lagged`` (the default) the force pass also gathers the velocity gradient for the
 next evaluation's stress, so an evaluation is one walk.
 
-Scalar parameters travel in one float64 array ``prm``, indexed by the constants below.
+To add a pair term: write its pair function in :mod:`coastsph.terms`, add its switch to
+:class:`Options` (and :meth:`Options.from_physics`), its coefficients to ``PARAMS`` and
+:func:`pack_params`, and call it in ``sweep_column`` under its switch (docs/extending.md).
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit, prange
 
-from .kernels import wendland_fac, wendland_w
+from .kernels import wendland_alpha, wendland_fac, wendland_w
 from .neighbours import CELLS_PER_RADIUS, stencil
+from .particles import FLUID
+from .terms.artificial_pressure import artificial_pressure_pair
 from .terms.continuity import continuity_pair
 from .terms.density_diffusion import diffusion_pair
 from .terms.pressure import pressure_pair
@@ -45,25 +62,192 @@ from .terms.sps import store_sps, velocity_gradient_pair
 from .terms.viscosity import artificial_pair, laminar_pair
 from .terms.xsph import xsph_pair
 
-FLUID = 0
-FIXED = 1
-MOVING = 2
-
-# indices into prm
+# ---------------------------------------------------------------------------- parameters
+# the scalar parameters of a force evaluation, in the order of the prm array
+PARAMS = (
+    "h",         # smoothing length (m)
+    "alpha",     # Wendland normalisation 7 / (4 pi h^2) (1/m^2)
+    "nu0",       # laminar kinematic viscosity (m^2/s)
+    "avisc",     # Monaghan artificial-viscosity alpha (-)
+    "c0",        # speed of sound (m/s)
+    "rho0",      # reference density (kg/m^3)
+    "gamma",     # Tait exponent (-)
+    "g",         # gravity (m/s^2)
+    "eps",       # XSPH epsilon (-)
+    "eta2",      # 0.01 h^2 (m^2)
+    "csdl2",     # (Cs Delta)^2 (m^2)
+    "cidl2",     # C_I Delta^2 (m^2)
+    "dd",        # 2 delta h c0, density diffusion (m^2/s)
+    "ddh",       # rho0 g / c0^2, its hydrostatic part (kg/m^4)
+    "ap_eps",    # artificial-pressure coefficient (-)
+    "ap_iwdp",   # 1 / W(Delta p), artificial pressure (m^2)
+)
 (P_H, P_ALPHA, P_NU0, P_AVISC, P_C0, P_RHO0, P_GAMMA, P_G, P_EPS, P_ETA2, P_CSDL2, P_CIDL2, P_DD,
- P_DDH) = range(14)
-N_PRM = 14
+ P_DDH, P_AP_EPS, P_AP_IWDP) = range(len(PARAMS))
+N_PRM = len(PARAMS)
+
+
+def pack_params(*, h: float, c0: float, spacing: float, rho0: float = 1000.0,
+                gamma: float = 7.0, g: float = 9.81, nu0: float = 1.0e-6,
+                alpha_visc: float = 0.01, xsph_eps: float = 0.5, cs_smagorinsky: float = 0.12,
+                ci_blinn: float = 0.00066, density_diffusion: float = 0.0,
+                artificial_pressure: float = 0.0) -> np.ndarray:
+    """The prm array of a force evaluation from physical values (SI; the keyword names and
+    defaults are those of :class:`coastsph.params.PhysicsParams`).  ``spacing`` is the initial
+    particle spacing Delta (m): the SPS length scale and the artificial pressure's Delta p."""
+    prm = np.zeros(N_PRM)
+    prm[P_H] = h
+    prm[P_ALPHA] = wendland_alpha(h)
+    prm[P_NU0] = nu0
+    prm[P_AVISC] = alpha_visc
+    prm[P_C0] = c0
+    prm[P_RHO0] = rho0
+    prm[P_GAMMA] = gamma
+    prm[P_G] = g
+    prm[P_EPS] = xsph_eps
+    prm[P_ETA2] = 0.01 * h * h
+    prm[P_CSDL2] = (cs_smagorinsky * spacing) ** 2
+    prm[P_CIDL2] = ci_blinn * spacing ** 2
+    prm[P_DD] = 2.0 * density_diffusion * h * c0
+    prm[P_DDH] = rho0 * g / (c0 * c0)
+    prm[P_AP_EPS] = artificial_pressure
+    prm[P_AP_IWDP] = 1.0 / wendland_w(spacing, h, wendland_alpha(h))
+    return prm
+
+
+def physics_params(physics, h: float, c0: float, spacing: float) -> np.ndarray:
+    """:func:`pack_params` from a :class:`coastsph.params.PhysicsParams`."""
+    ph = physics
+    return pack_params(h=h, c0=c0, spacing=spacing, rho0=ph.rho0, gamma=ph.gamma, g=ph.gravity,
+                       nu0=ph.nu0, alpha_visc=ph.alpha_visc, xsph_eps=ph.xsph_eps,
+                       cs_smagorinsky=ph.cs_smagorinsky, ci_blinn=ph.ci_blinn,
+                       density_diffusion=ph.density_diffusion,
+                       artificial_pressure=ph.artificial_pressure)
+
+
+@dataclass(frozen=True)
+class Options:
+    """The compile-time choices of the force pass (each combination is compiled once)."""
+
+    viscosity: str = "laminar"        # "laminar" (Eq. 6) or "artificial" (Monaghan 1992)
+    sps: bool = True                  # SPS stress (Eq. 7-10)
+    sps_lagged: bool = True           # stress from the previous evaluation's gradient
+    xsph: bool = True                 # XSPH velocity (Eq. 11)
+    diffusion: bool = False           # density diffusion (delta-SPH)
+    artificial_pressure: bool = False  # Monaghan (2000) tensile correction
+
+    def __post_init__(self):
+        if self.viscosity not in ("laminar", "artificial"):
+            raise ValueError(f"unknown viscosity {self.viscosity!r}")
+
+    @classmethod
+    def from_physics(cls, physics) -> "Options":
+        ph = physics
+        return cls(viscosity=ph.viscosity, sps=ph.sps, sps_lagged=ph.sps and ph.sps_lagged,
+                   xsph=ph.xsph_eps > 0, diffusion=ph.density_diffusion > 0,
+                   artificial_pressure=ph.artificial_pressure > 0)
+
+    @property
+    def lagged(self) -> bool:
+        return self.sps and self.sps_lagged
+
+
+# ---------------------------------------------------------------------------- array groups
+class ParticleArrays(NamedTuple):
+    """The state a force evaluation reads: positions (m), velocities (m/s), density (kg/m^3),
+    mass (kg/m), kind (coastsph.particles codes)."""
+
+    x: np.ndarray
+    z: np.ndarray
+    u: np.ndarray
+    w: np.ndarray
+    rho: np.ndarray
+    mass: np.ndarray
+    kind: np.ndarray
+
+    @classmethod
+    def of(cls, p) -> "ParticleArrays":
+        """The arrays of a :class:`coastsph.particles.Particles`."""
+        return cls(p.x, p.z, p.u, p.w, p.rho, p.mass, p.kind)
+
+
+class PressureArrays(NamedTuple):
+    """p (Pa), p / rho^2 and 1 / rho^2 per particle."""
+
+    p: np.ndarray
+    pr2: np.ndarray
+    irho2: np.ndarray
+
+    @classmethod
+    def of(cls, p, rho) -> "PressureArrays":
+        irho2 = 1.0 / (rho * rho)
+        return cls(p, p * irho2, irho2)
+
+
+class Stress(NamedTuple):
+    """SPS stress tau_xx, tau_xz, tau_zz (Pa) and eddy viscosity nu_t (m^2/s); as the lagged
+    pass's output, first the velocity gradient sums, then the stress formed from them."""
+
+    txx: np.ndarray
+    txz: np.ndarray
+    tzz: np.ndarray
+    nut: np.ndarray
+
+    @classmethod
+    def zeros(cls, n: int) -> "Stress":
+        return cls(*(np.zeros(n) for _ in range(4)))
+
+
+class CellList(NamedTuple):
+    """Particles sorted by cell: cell c holds cell_start[c] .. cell_start[c + 1] - 1; cells are
+    column-major (c = cx * ncz + cz) on the grid of origin (xmin, zmin) and side ``cell`` (m)."""
+
+    start: np.ndarray
+    xmin: float
+    zmin: float
+    cell: float
+    ncx: int
+    ncz: int
+
+    @classmethod
+    def of(cls, cell_start, grid) -> "CellList":
+        return cls(cell_start, float(grid.xmin), float(grid.zmin), float(grid.cell),
+                   int(grid.ncx), int(grid.ncz))
+
+
+class Rates(NamedTuple):
+    """What a force pass writes: accelerations ax, az (m/s^2), density rate drho (kg/m^3/s),
+    the XSPH velocity vx, vz (m/s) and the largest |h u_ab.r_ab / (r^2 + eta^2)| (m/s)."""
+
+    ax: np.ndarray
+    az: np.ndarray
+    drho: np.ndarray
+    vx: np.ndarray
+    vz: np.ndarray
+    visc_max: np.ndarray
+
+    @classmethod
+    def zeros(cls, n: int) -> "Rates":
+        return cls(*(np.zeros(n) for _ in range(6)))
+
+
+# GROUPS_IN_PARALLEL: inside an @njit(parallel=True) function, take each array out of its group
+# by attribute into a local (``x = pa.x``) before the prange loops.  Numba (0.59-0.68) silently
+# drops writes made through a named tuple inside a prange body - tuple unpacking
+# (``x, z = pa``) or ``pa.x[i] = ...`` (numba issues 5872, 7135).  Passing a whole group to a
+# non-parallel @njit function called from the loop (``sweep_column``) is safe.  The reference
+# tests of tests/unit/test_terms.py catch a violation (the outputs stay NaN).
 
 # the column sweep reaches one cell column and one cell row either side: radius-wide cells
-assert CELLS_PER_RADIUS == 1, "sweep_column assumes cells one kernel radius wide"
+if CELLS_PER_RADIUS != 1:  # pragma: no cover - a configuration error caught at import
+    raise ImportError("sweep_column assumes cells one kernel radius wide (CELLS_PER_RADIUS = 1)")
 
 N_BLOCKS = 64   # column blocks of a force pass: fixed, so the summation order (and the result)
                 # does not depend on the thread count
 
-_CACHE: dict = {}
-
-
 BOUNDARY_WEIGHT = 0.25   # work of a boundary particle in a force pass relative to a fluid one
+
+_CACHE: dict = {}
 
 
 @njit(cache=True)
@@ -103,22 +287,54 @@ def column_blocks(cell_start, ncx, ncz, nblocks, kind):
     return bounds[:k + 1]
 
 
-def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool = True,
-                      diffusion: bool = False):
-    """Return ``(sps_pass, force_pass)`` compiled for the given options."""
-    key = (viscosity, bool(sps), bool(xsph), bool(diffusion))
-    if key in _CACHE:
-        return _CACHE[key]
-    if viscosity not in ("laminar", "artificial"):
-        raise ValueError(f"unknown viscosity {viscosity!r}")
-    use_laminar = viscosity == "laminar"
-    use_sps = bool(sps)
-    use_xsph = bool(xsph)
-    use_dd = bool(diffusion)
+@dataclass(frozen=True)
+class Interaction:
+    """The compiled loops for one :class:`Options`:
+
+    - ``force_pass(pa, pres, tau, cells, prm, out, grad)`` - one force evaluation into ``out``
+      (:class:`Rates`).  Lagged SPS: ``tau`` is the stress used, ``grad`` receives the stress for
+      the next evaluation; otherwise ``grad`` is not touched (pass ``tau``).
+    - ``sps_pass(pa, cells, prm, tau)`` - the fresh SPS stress into ``tau`` (SPS not lagged).
+    """
+
+    options: Options
+    force_pass: object
+    sps_pass: object
+
+
+def build_interaction(options: Options | None = None) -> Interaction:
+    """The compiled :class:`Interaction` for ``options`` (default :class:`Options`), built once
+    per combination."""
+    opts = Options() if options is None else options
+    if opts in _CACHE:
+        return _CACHE[opts]
+    use_laminar = opts.viscosity == "laminar"
+    use_sps = opts.sps
+    use_xsph = opts.xsph
+    use_dd = opts.diffusion
+    use_ap = opts.artificial_pressure
+    lagged_sps = opts.lagged
 
     @njit(parallel=True, cache=True, error_model="numpy", fastmath=True)
-    def sps_pass(x, z, u, w, rho, mass, kind, cell_start, xmin, zmin, cell, ncx, ncz, prm,
-                 txx, txz, tzz, nut):
+    def sps_pass(pa, cells, prm, tau):
+        # parallel loops: arrays taken from the groups by attribute (see GROUPS_IN_PARALLEL)
+        x = pa.x
+        z = pa.z
+        u = pa.u
+        w = pa.w
+        rho = pa.rho
+        mass = pa.mass
+        kind = pa.kind
+        cell_start = cells.start
+        xmin = cells.xmin
+        zmin = cells.zmin
+        cell = cells.cell
+        ncx = cells.ncx
+        ncz = cells.ncz
+        txx = tau.txx
+        txz = tau.txz
+        tzz = tau.tzz
+        nut = tau.nut
         n = x.shape[0]
         inv = 1.0 / cell
         h = prm[P_H]
@@ -156,220 +372,230 @@ def build_interaction(viscosity: str = "laminar", sps: bool = True, xsph: bool =
                     dwdz += g4
             store_sps(a, dudx, dudz, dwdx, dwdz, rho[a], cs_dl2, ci_dl2, txx, txz, tzz, nut)
 
-    def make_force_pass(lagged_sps):
-        @njit(cache=True, error_model="numpy", fastmath=True)
-        def sweep_column(c, x, z, u, w, rho, pr2, irho2, mass, kind, txx, txz, tzz, cell_start, ncx,
-                         ncz, prm, fx, fz, drho, xu, xw, vmax, gxx, gxz, gzx, gzz):
-            """Every pair whose lower-indexed member is stored in column ``c``: the pairs inside
-            column ``c`` (b > a) and those with column ``c + 1``.  Each pair's contribution is added
-            to a and its reaction to b.  Writes only to the particles of columns c and c + 1."""
-            h = prm[P_H]
-            alpha = prm[P_ALPHA]
-            nu0 = prm[P_NU0]
-            avisc = prm[P_AVISC]
-            c0 = prm[P_C0]
-            rho0 = prm[P_RHO0]
-            gam = prm[P_GAMMA]
-            eta2 = prm[P_ETA2]
-            dd_coef = prm[P_DD]
-            dd_h = prm[P_DDH]
-            r2max = 4.0 * h * h
-            cexp = 0.5 * (gam - 1.0)
-            col = c * ncz
-            nxt = col + ncz
-            has_next = c + 1 < ncx
-            for r in range(ncz):
-                lo = max(r - 1, 0)
-                hi = min(r + 2, ncz)
-                end_same = cell_start[col + hi]
-                for a in range(cell_start[col + r], cell_start[col + r + 1]):
-                    xa = x[a]
-                    za = z[a]
-                    ua = u[a]
-                    wa = w[a]
-                    rhoa = rho[a]
-                    ma = mass[a]
-                    fa = kind[a] == FLUID
-                    pa = pr2[a]
-                    ira2 = irho2[a]
-                    sa_xx = txx[a] * ira2
-                    sa_xz = txz[a] * ira2
-                    sa_zz = tzz[a] * ira2
-                    ca = 0.0 if use_laminar else c0 * (rhoa / rho0) ** cexp
-                    dra = 0.0
-                    fxa = 0.0
-                    fza = 0.0
-                    xua = 0.0
-                    xwa = 0.0
-                    vma = 0.0
-                    g1a = 0.0
-                    g2a = 0.0
-                    g3a = 0.0
-                    g4a = 0.0
-                    for part in range(2):
-                        if part == 0:
-                            b0 = a + 1
-                            b1 = end_same
-                        else:
-                            if not has_next:
-                                break
-                            b0 = cell_start[nxt + lo]
-                            b1 = cell_start[nxt + hi]
-                        for b in range(b0, b1):
-                            dx = xa - x[b]
-                            dz = za - z[b]
-                            r2 = dx * dx + dz * dz
-                            if r2 >= r2max:
-                                continue
-                            fb = kind[b] == FLUID
-                            if not (fa or fb):
-                                continue   # boundary-boundary pairs do not interact
-                            rr = math.sqrt(r2)
-                            fac = wendland_fac(rr, h, alpha)
-                            gx = fac * dx
-                            gz = fac * dz
-                            mb = mass[b]
-                            rhob = rho[b]
-                            dux = ua - u[b]
-                            duz = wa - w[b]
-                            # continuity: m_b u_ab.grad_a W to a, m_a u_ab.grad_a W to b
-                            dra += continuity_pair(mb, dux, duz, gx, gz)
-                            drho[b] += continuity_pair(ma, dux, duz, gx, gz)
-                            irs = 1.0 / (rhoa + rhob)
-                            ire = 1.0 / (r2 + eta2)
-                            mu = h * (dux * dx + duz * dz) * ire
-                            amu = abs(mu)
-                            # momentum per unit mass of the partner: t to a (times m_b), -t to b
-                            sg = pressure_pair(1.0, pa, pr2[b])
-                            if not use_laminar:
-                                cb = c0 * (rhob / rho0) ** cexp
-                                sg += artificial_pair(1.0, avisc, 0.5 * (ca + cb), irs, mu)
-                            tx = sg * gx
-                            tz = sg * gz
-                            if use_laminar:
-                                lv = laminar_pair(1.0, nu0, irs, fac * r2, ire)
-                                tx += lv * dux
-                                tz += lv * duz
-                            if fa and fb:
-                                if use_dd:
-                                    dd = diffusion_pair(dd_coef, 1.0, rhoa - rhob, -dd_h * dz,
-                                                        fac * r2, ire)
-                                    dra += dd * (mb / rhob)
-                                    drho[b] -= dd * (ma / rhoa)
-                                if use_sps:
-                                    irb2 = irho2[b]
-                                    sxx = sa_xx + txx[b] * irb2
-                                    sxz = sa_xz + txz[b] * irb2
-                                    szz = sa_zz + tzz[b] * irb2
-                                    tx += sxx * gx + sxz * gz
-                                    tz += sxz * gx + szz * gz
-                                    if lagged_sps:
-                                        g1, g2, g3, g4 = velocity_gradient_pair(1.0, dux, duz, gx, gz)
-                                        vb = mb / rhob
-                                        va = ma / rhoa
-                                        g1a += vb * g1
-                                        g2a += vb * g2
-                                        g3a += vb * g3
-                                        g4a += vb * g4
-                                        gxx[b] += va * g1
-                                        gxz[b] += va * g2
-                                        gzx[b] += va * g3
-                                        gzz[b] += va * g4
-                                if use_xsph:
-                                    xs = xsph_pair(1.0, irs, wendland_w(rr, h, alpha))
-                                    xua -= mb * xs * dux
-                                    xwa -= mb * xs * duz
-                                    xu[b] += ma * xs * dux
-                                    xw[b] += ma * xs * duz
-                            if fa:
-                                fxa += mb * tx
-                                fza += mb * tz
-                                if amu > vma:
-                                    vma = amu
-                            if fb:
-                                fx[b] -= ma * tx
-                                fz[b] -= ma * tz
-                                if amu > vmax[b]:
-                                    vmax[b] = amu
-                    drho[a] += dra
-                    if fa:
-                        fx[a] += fxa
-                        fz[a] += fza
-                        xu[a] += xua
-                        xw[a] += xwa
-                        if vma > vmax[a]:
-                            vmax[a] = vma
-                        if lagged_sps:
-                            gxx[a] += g1a
-                            gxz[a] += g2a
-                            gzx[a] += g3a
-                            gzz[a] += g4a
+    @njit(cache=True, error_model="numpy", fastmath=True)
+    def sweep_column(c, pa, pres, tau, cells, prm, out, grad):
+        """Every pair whose lower-indexed member is stored in column ``c``: the pairs inside
+        column ``c`` (b > a) and those with column ``c + 1``.  Each pair's contribution is added
+        to a and its reaction to b.  Writes only to the particles of columns c and c + 1."""
+        x, z, u, w, rho, mass, kind = pa
+        pr2 = pres.pr2
+        irho2 = pres.irho2
+        txx, txz, tzz, _ = tau
+        cell_start = cells.start
+        ncx = cells.ncx
+        ncz = cells.ncz
+        fx, fz, drho, xu, xw, vmax = out
+        gxx, gxz, gzx, gzz = grad
+        h = prm[P_H]
+        alpha = prm[P_ALPHA]
+        nu0 = prm[P_NU0]
+        avisc = prm[P_AVISC]
+        c0 = prm[P_C0]
+        rho0 = prm[P_RHO0]
+        gam = prm[P_GAMMA]
+        eta2 = prm[P_ETA2]
+        dd_coef = prm[P_DD]
+        dd_h = prm[P_DDH]
+        ap_eps = prm[P_AP_EPS]
+        ap_iwdp = prm[P_AP_IWDP]
+        r2max = 4.0 * h * h
+        cexp = 0.5 * (gam - 1.0)
+        col = c * ncz
+        nxt = col + ncz
+        has_next = c + 1 < ncx
+        for r in range(ncz):
+            lo = max(r - 1, 0)
+            hi = min(r + 2, ncz)
+            end_same = cell_start[col + hi]
+            for a in range(cell_start[col + r], cell_start[col + r + 1]):
+                xa = x[a]
+                za = z[a]
+                ua = u[a]
+                wa = w[a]
+                rhoa = rho[a]
+                ma = mass[a]
+                fa = kind[a] == FLUID
+                pa_ = pr2[a]
+                ira2 = irho2[a]
+                sa_xx = txx[a] * ira2
+                sa_xz = txz[a] * ira2
+                sa_zz = tzz[a] * ira2
+                ca = 0.0 if use_laminar else c0 * (rhoa / rho0) ** cexp
+                dra = 0.0
+                fxa = 0.0
+                fza = 0.0
+                xua = 0.0
+                xwa = 0.0
+                vma = 0.0
+                g1a = 0.0
+                g2a = 0.0
+                g3a = 0.0
+                g4a = 0.0
+                for part in range(2):
+                    if part == 0:
+                        b0 = a + 1
+                        b1 = end_same
+                    else:
+                        if not has_next:
+                            break
+                        b0 = cell_start[nxt + lo]
+                        b1 = cell_start[nxt + hi]
+                    for b in range(b0, b1):
+                        dx = xa - x[b]
+                        dz = za - z[b]
+                        r2 = dx * dx + dz * dz
+                        if r2 >= r2max:
+                            continue
+                        fb = kind[b] == FLUID
+                        if not (fa or fb):
+                            continue   # boundary-boundary pairs do not interact
+                        rr = math.sqrt(r2)
+                        fac = wendland_fac(rr, h, alpha)
+                        gx = fac * dx
+                        gz = fac * dz
+                        mb = mass[b]
+                        rhob = rho[b]
+                        dux = ua - u[b]
+                        duz = wa - w[b]
+                        # continuity: m_b u_ab.grad_a W to a, m_a u_ab.grad_a W to b
+                        dra += continuity_pair(mb, dux, duz, gx, gz)
+                        drho[b] += continuity_pair(ma, dux, duz, gx, gz)
+                        irs = 1.0 / (rhoa + rhob)
+                        ire = 1.0 / (r2 + eta2)
+                        mu = h * (dux * dx + duz * dz) * ire
+                        amu = abs(mu)
+                        # momentum per unit mass of the partner: t to a (times m_b), -t to b
+                        pb_ = pr2[b]
+                        sg = pressure_pair(1.0, pa_, pb_)
+                        if use_ap:
+                            wr = wendland_w(rr, h, alpha) * ap_iwdp
+                            sg += artificial_pressure_pair(1.0, ap_eps, pa_, pb_, wr)
+                        if not use_laminar:
+                            cb = c0 * (rhob / rho0) ** cexp
+                            sg += artificial_pair(1.0, avisc, 0.5 * (ca + cb), irs, mu)
+                        tx = sg * gx
+                        tz = sg * gz
+                        if use_laminar:
+                            lv = laminar_pair(1.0, nu0, irs, fac * r2, ire)
+                            tx += lv * dux
+                            tz += lv * duz
+                        if fa and fb:
+                            if use_dd:
+                                dd = diffusion_pair(dd_coef, 1.0, rhoa - rhob, -dd_h * dz,
+                                                    fac * r2, ire)
+                                dra += dd * (mb / rhob)
+                                drho[b] -= dd * (ma / rhoa)
+                            if use_sps:
+                                irb2 = irho2[b]
+                                sxx = sa_xx + txx[b] * irb2
+                                sxz = sa_xz + txz[b] * irb2
+                                szz = sa_zz + tzz[b] * irb2
+                                tx += sxx * gx + sxz * gz
+                                tz += sxz * gx + szz * gz
+                                if lagged_sps:
+                                    g1, g2, g3, g4 = velocity_gradient_pair(1.0, dux, duz, gx, gz)
+                                    vb = mb / rhob
+                                    va = ma / rhoa
+                                    g1a += vb * g1
+                                    g2a += vb * g2
+                                    g3a += vb * g3
+                                    g4a += vb * g4
+                                    gxx[b] += va * g1
+                                    gxz[b] += va * g2
+                                    gzx[b] += va * g3
+                                    gzz[b] += va * g4
+                            if use_xsph:
+                                xs = xsph_pair(1.0, irs, wendland_w(rr, h, alpha))
+                                xua -= mb * xs * dux
+                                xwa -= mb * xs * duz
+                                xu[b] += ma * xs * dux
+                                xw[b] += ma * xs * duz
+                        if fa:
+                            fxa += mb * tx
+                            fza += mb * tz
+                            if amu > vma:
+                                vma = amu
+                        if fb:
+                            fx[b] -= ma * tx
+                            fz[b] -= ma * tz
+                            if amu > vmax[b]:
+                                vmax[b] = amu
+                drho[a] += dra
+                if fa:
+                    fx[a] += fxa
+                    fz[a] += fza
+                    xu[a] += xua
+                    xw[a] += xwa
+                    if vma > vmax[a]:
+                        vmax[a] = vma
+                    if lagged_sps:
+                        gxx[a] += g1a
+                        gxz[a] += g2a
+                        gzx[a] += g3a
+                        gzz[a] += g4a
 
-        @njit(parallel=True, cache=True, error_model="numpy", fastmath=True)
-        def force_pass_impl(x, z, u, w, rho, p, pr2, irho2, mass, kind, txx, txz, tzz, cell_start,
-                            xmin, zmin, cell, ncx, ncz, prm, ax, az, drho, vx, vz, visc_max,
-                            ntxx, ntxz, ntzz, nnut):
-            n = x.shape[0]
-            g = prm[P_G]
-            eps = prm[P_EPS]
-            cs_dl2 = prm[P_CSDL2]
-            ci_dl2 = prm[P_CIDL2]
-            # the outputs accumulate the pair sums: ax, az forces; vx, vz the XSPH sums;
-            # ntxx .. nnut the velocity gradient (lagged SPS)
-            for a in prange(n):
-                ax[a] = 0.0
-                az[a] = 0.0
-                drho[a] = 0.0
-                vx[a] = 0.0
-                vz[a] = 0.0
-                visc_max[a] = 0.0
+    @njit(parallel=True, cache=True, error_model="numpy", fastmath=True)
+    def force_pass(pa, pres, tau, cells, prm, out, grad):
+        kind = pa.kind
+        u = pa.u
+        w = pa.w
+        rho = pa.rho
+        ax = out.ax
+        az = out.az
+        drho = out.drho
+        vx = out.vx
+        vz = out.vz
+        visc_max = out.visc_max
+        ntxx = grad.txx
+        ntxz = grad.txz
+        ntzz = grad.tzz
+        nnut = grad.nut
+        n = kind.shape[0]
+        g = prm[P_G]
+        eps = prm[P_EPS]
+        cs_dl2 = prm[P_CSDL2]
+        ci_dl2 = prm[P_CIDL2]
+        # the outputs accumulate the pair sums: ax, az forces; vx, vz the XSPH sums;
+        # grad the velocity gradient (lagged SPS)
+        for a in prange(n):
+            ax[a] = 0.0
+            az[a] = 0.0
+            drho[a] = 0.0
+            vx[a] = 0.0
+            vz[a] = 0.0
+            visc_max[a] = 0.0
+            if lagged_sps:
+                ntxx[a] = 0.0
+                ntxz[a] = 0.0
+                ntzz[a] = 0.0
+                nnut[a] = 0.0
+        bounds = column_blocks(cells.start, cells.ncx, cells.ncz, N_BLOCKS, kind)
+        nb = bounds.shape[0] - 1
+        # phase 1: each block sweeps its columns but the last; phase 2: the last columns
+        for phase in range(2):
+            for k in prange(nb):
+                c_first = bounds[k] if phase == 0 else bounds[k + 1] - 1
+                c_end = bounds[k + 1] - 1 if phase == 0 else bounds[k + 1]
+                for c in range(c_first, c_end):
+                    sweep_column(c, pa, pres, tau, cells, prm, out, grad)
+        for a in prange(n):
+            if kind[a] == FLUID:
+                az[a] -= g
+                vx[a] = u[a] + eps * vx[a]
+                vz[a] = w[a] + eps * vz[a]
                 if lagged_sps:
-                    ntxx[a] = 0.0
-                    ntxz[a] = 0.0
-                    ntzz[a] = 0.0
-                    nnut[a] = 0.0
-            bounds = column_blocks(cell_start, ncx, ncz, N_BLOCKS, kind)
-            nb = bounds.shape[0] - 1
-            # phase 1: each block sweeps its columns but the last; phase 2: the last columns
-            for phase in range(2):
-                for k in prange(nb):
-                    c_first = bounds[k] if phase == 0 else bounds[k + 1] - 1
-                    c_end = bounds[k + 1] - 1 if phase == 0 else bounds[k + 1]
-                    for c in range(c_first, c_end):
-                        sweep_column(c, x, z, u, w, rho, pr2, irho2, mass, kind, txx, txz, tzz,
-                                     cell_start, ncx, ncz, prm, ax, az, drho, vx, vz,
-                                     visc_max, ntxx, ntxz, ntzz, nnut)
-            for a in prange(n):
-                if kind[a] == FLUID:
-                    az[a] -= g
-                    vx[a] = u[a] + eps * vx[a]
-                    vz[a] = w[a] + eps * vz[a]
-                    if lagged_sps:
-                        store_sps(a, ntxx[a], ntxz[a], ntzz[a], nnut[a], rho[a], cs_dl2, ci_dl2,
-                                  ntxx, ntxz, ntzz, nnut)
-                else:
-                    vx[a] = u[a]
-                    vz[a] = w[a]
-                    if lagged_sps:
-                        store_sps(a, 0.0, 0.0, 0.0, 0.0, rho[a], cs_dl2, ci_dl2, ntxx, ntxz, ntzz,
-                                  nnut)
-        return force_pass_impl
+                    store_sps(a, ntxx[a], ntxz[a], ntzz[a], nnut[a], rho[a], cs_dl2, ci_dl2,
+                              ntxx, ntxz, ntzz, nnut)
+            else:
+                vx[a] = u[a]
+                vz[a] = w[a]
+                if lagged_sps:
+                    store_sps(a, 0.0, 0.0, 0.0, 0.0, rho[a], cs_dl2, ci_dl2, ntxx, ntxz, ntzz,
+                              nnut)
 
-    _fp = make_force_pass(False)
-    force_pass_lagged = make_force_pass(True) if use_sps else None
-
-    @njit(cache=True)
-    def force_pass(x, z, u, w, rho, p, mass, kind, txx, txz, tzz, cell_start, xmin, zmin, cell,
-                   ncx, ncz, prm, ax, az, drho, vx, vz, visc_max):
-        irho2 = 1.0 / (rho * rho)
-        _fp(x, z, u, w, rho, p, p * irho2, irho2, mass, kind, txx, txz, tzz, cell_start, xmin,
-            zmin, cell, ncx, ncz, prm, ax, az, drho, vx, vz, visc_max, txx, txz, tzz, visc_max)
-
-    force_pass.impl = _fp
-    force_pass.lagged = force_pass_lagged
-
-    _CACHE[key] = (sps_pass, force_pass)
-    return sps_pass, force_pass
+    built = Interaction(opts, force_pass, sps_pass if use_sps and not lagged_sps else None)
+    _CACHE[opts] = built
+    return built
 
 
 @njit(parallel=True, cache=True)

@@ -28,10 +28,8 @@ from numba import njit, prange
 
 from .eos import pressures, pressures_and_reciprocals, tait_b
 from .filters import density_filter
-from .interaction import (N_PRM, P_ALPHA, P_AVISC, P_C0, P_CIDL2, P_CSDL2, P_EPS, P_ETA2, P_G,
-                          P_DD, P_DDH, P_GAMMA, P_H, P_NU0, P_RHO0,
-                          build_interaction, timestep_limits)
-from .kernels import wendland_alpha
+from .interaction import (CellList, Options, ParticleArrays, PressureArrays, Rates, Stress,
+                          build_interaction, physics_params, timestep_limits)
 from .neighbours import CELLS_PER_RADIUS, Grid, sort_by_cell
 from .params import PhysicsParams, TimeParams, sound_speed
 from .particles import FIXED, FLUID, MOVING, Particles
@@ -53,7 +51,7 @@ class Domain:
 def _advance(x0, z0, u0, w0, rho0_, vx, vz, ax, az, drho, kind, dt, rho_ref, x, z, u, w, rho):
     """state = state0 + dt * F for fluid; boundary: density only, clamped at rho0."""
     for i in prange(x0.shape[0]):
-        if kind[i] == 0:
+        if kind[i] == FLUID:
             x[i] = x0[i] + dt * vx[i]
             z[i] = z0[i] + dt * vz[i]
             u[i] = u0[i] + dt * ax[i]
@@ -106,7 +104,8 @@ class Model:
 
     Parameters: ``particles``; ``physics`` (:class:`PhysicsParams`); ``spacing`` (m, the initial
     particle spacing Delta); ``depth`` (m, h0 for the speed of sound); ``domain`` (m);
-    ``motions`` maps a moving group id to a motion (:mod:`coastsph.motion`).
+    ``motions`` maps a moving group id to a :class:`coastsph.motion.Motion` (wave makers:
+    :mod:`coastsph.wavemakers`).
     """
 
     particles: Particles
@@ -124,28 +123,14 @@ class Model:
         self.h = ph.h_factor * self.spacing
         self.c0 = sound_speed(ph, self.depth)
         self.B = tait_b(self.c0, ph.rho0, ph.gamma)
-        self.prm = np.zeros(N_PRM)
-        self.prm[P_H] = self.h
-        self.prm[P_ALPHA] = wendland_alpha(self.h)
-        self.prm[P_NU0] = ph.nu0
-        self.prm[P_AVISC] = ph.alpha_visc
-        self.prm[P_C0] = self.c0
-        self.prm[P_RHO0] = ph.rho0
-        self.prm[P_GAMMA] = ph.gamma
-        self.prm[P_G] = ph.gravity
-        self.prm[P_EPS] = ph.xsph_eps
-        self.prm[P_ETA2] = 0.01 * self.h * self.h
-        self.prm[P_CSDL2] = (ph.cs_smagorinsky * self.spacing) ** 2
-        self.prm[P_CIDL2] = ph.ci_blinn * self.spacing ** 2
-        self.prm[P_DD] = 2.0 * ph.density_diffusion * self.h * self.c0
-        self.prm[P_DDH] = ph.rho0 * ph.gravity / (self.c0 * self.c0)
-        self._sps_pass, self._force_pass = build_interaction(ph.viscosity, ph.sps, ph.xsph_eps > 0,
-                                                             ph.density_diffusion > 0)
-        self._lagged = ph.sps and ph.sps_lagged
+        self.prm = physics_params(ph, self.h, self.c0, self.spacing)
+        self.options = Options.from_physics(ph)
+        self.interaction = build_interaction(self.options)
+        self._lagged = self.options.lagged
         d = self.domain
         self.grid = Grid.covering(d.xmin, d.xmax, d.zmin, d.zmax,
                                   (2.0 + SKIN) * self.h / CELLS_PER_RADIUS)
-        self._alloc()
+        self.allocate_work_arrays()
         self.dt_limits = (math.inf, math.inf, math.inf)
         self.filter_applications = 0
         self.removed = 0
@@ -155,13 +140,15 @@ class Model:
         self.removed_volume: list = []   # their volumes per metre width (m^3/m)
         self.density_removals: list = []  # (step, time, count, x, z, rho) per removal of fluid
                                           # for its density (RhopOut)
-        self._apply_motions(self.particles, self.time)
+        self.apply_motions(self.particles, self.time)
 
     # ------------------------------------------------------------------ helpers
-    def _alloc(self):
+    def allocate_work_arrays(self):
+        """(Re)allocate the force, work and half-step arrays for the current particle count
+        (after particles were removed or a checkpoint restored); the cells are sorted anew."""
         n = len(self.particles)
         self.F = Forces.zeros(n)
-        self._tau_next = [np.zeros(n) for _ in range(4)]
+        self._tau_next = Stress.zeros(n)      # the lagged SPS pass's output
         self.half = self.particles.copy()
         self._share_static()
         self._rho_tmp = np.zeros(n)
@@ -213,7 +200,9 @@ class Model:
         d = 0.5 * SKIN * self.h
         return _max_displacement2(self.sort_x, self.sort_z, s.x, s.z) > d * d
 
-    def _apply_motions(self, p: Particles, t: float):
+    def apply_motions(self, p: Particles, t: float):
+        """Put the moving boundary particles of state ``p`` where their motions have them at
+        time ``t`` (s), with their velocities."""
         for gid, motion in self.motions.items():
             sel = np.nonzero((p.kind == MOVING) & (p.group == gid))[0]
             if sel.size == 0:
@@ -234,27 +223,24 @@ class Model:
     def compute_forces(self, s: Particles) -> Forces:
         """One force evaluation on state ``s`` (sorted like the cell lists)."""
         F = self.F
-        g = self.grid
         ph = self.physics
         pressures_and_reciprocals(s.rho, self.B, ph.rho0, ph.gamma, F.p, F.pr2, F.irho2)
+        pa = ParticleArrays.of(s)
+        pres = PressureArrays(F.p, F.pr2, F.irho2)
+        cells = CellList.of(self.cell_start, self.grid)
+        rates = Rates(F.ax, F.az, F.drho, F.vx, F.vz, F.visc_max)
+        tau = Stress(F.txx, F.txz, F.tzz, F.nut)
         if self._lagged:
             # SPS stress from the velocity gradient of the previous force evaluation, the new
             # gradient gathered in the same neighbour walk (one walk per evaluation)
             nt = self._tau_next
-            self._force_pass.lagged(
-                s.x, s.z, s.u, s.w, s.rho, F.p, F.pr2, F.irho2, s.mass, s.kind, F.txx, F.txz, F.tzz,
-                self.cell_start, g.xmin, g.zmin, g.cell, g.ncx, g.ncz, self.prm,
-                F.ax, F.az, F.drho, F.vx, F.vz, F.visc_max, nt[0], nt[1], nt[2], nt[3])
-            (F.txx, nt[0]), (F.txz, nt[1]), (F.tzz, nt[2]), (F.nut, nt[3]) = \
-                (nt[0], F.txx), (nt[1], F.txz), (nt[2], F.tzz), (nt[3], F.nut)
+            self.interaction.force_pass(pa, pres, tau, cells, self.prm, rates, nt)
+            self._tau_next = tau
+            F.txx, F.txz, F.tzz, F.nut = nt
             return F
         if ph.sps:
-            self._sps_pass(s.x, s.z, s.u, s.w, s.rho, s.mass, s.kind, self.cell_start, g.xmin,
-                           g.zmin, g.cell, g.ncx, g.ncz, self.prm, F.txx, F.txz, F.tzz, F.nut)
-        self._force_pass.impl(s.x, s.z, s.u, s.w, s.rho, F.p, F.pr2, F.irho2, s.mass, s.kind,
-                              F.txx, F.txz, F.tzz, self.cell_start, g.xmin, g.zmin, g.cell, g.ncx,
-                              g.ncz, self.prm, F.ax, F.az, F.drho, F.vx, F.vz, F.visc_max,
-                              F.txx, F.txz, F.tzz, F.visc_max)
+            self.interaction.sps_pass(pa, cells, self.prm, tau)
+        self.interaction.force_pass(pa, pres, tau, cells, self.prm, rates, tau)
         return F
 
     def apply_density_filter(self):
@@ -281,7 +267,7 @@ class Model:
         F = self.compute_forces(p)
         _advance(p.x, p.z, p.u, p.w, p.rho, F.vx, F.vz, F.ax, F.az, F.drho, p.kind, 0.5 * dt,
                  ph.rho0, half.x, half.z, half.u, half.w, half.rho)
-        self._apply_motions(half, self.time + 0.5 * dt)
+        self.apply_motions(half, self.time + 0.5 * dt)
         if self._stale(half):
             # a particle moved too far for the cell lists: re-sort on state*
             self._sort(half, by=half)
@@ -293,9 +279,8 @@ class Model:
         for d in self.dampers:
             d.apply(p, dt)
         for mo in self.motions.values():
-            if hasattr(mo, "after_step"):
-                mo.after_step(self, dt, mo.face0 + mo.displacement(self.time))
-        self._apply_motions(p, self.time)
+            mo.after_step(self, dt)
+        self.apply_motions(p, self.time)
         dtf, dtcv = timestep_limits(F.ax, F.az, F.visc_max, half.rho, half.kind, self.h, self.c0,
                                     ph.rho0, ph.gamma)
         nut_max = float(F.nut.max()) if ph.sps and self.n else 0.0
@@ -323,7 +308,7 @@ class Model:
         self.removed_x.append(p.x[gone].copy())
         self.removed_volume.append(p.mass[gone] / p.rho[gone])
         self.particles.permute(keep)
-        self._alloc()
+        self.allocate_work_arrays()
         self.F.txx, self.F.txz, self.F.tzz, self.F.nut = tau
         self.removed += k
         return k

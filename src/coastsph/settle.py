@@ -47,5 +47,5 @@ def settle(model, duration: float, tau: float = 0.05) -> dict:
     p.w[fl] = 0.0
     model.time = 0.0
     model.iteration = 0
-    model._apply_motions(p, 0.0)
+    model.apply_motions(p, 0.0)
     return {"steps": steps, "vmax": vmax}

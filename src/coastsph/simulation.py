@@ -41,7 +41,7 @@ def _first_bad(x, z, u, w, rho, kind, rho_lo, rho_hi, xmin, xmax, zmin, zmax):
         if not (np.isfinite(x[i]) and np.isfinite(z[i]) and np.isfinite(u[i]) and np.isfinite(w[i])
                 and np.isfinite(rho[i])):
             codes[i] = 1
-        elif kind[i] == 0 and (rho[i] < rho_lo or rho[i] > rho_hi):
+        elif kind[i] == FLUID and (rho[i] < rho_lo or rho[i] > rho_hi):
             codes[i] = 2
         elif x[i] < xmin or x[i] > xmax or z[i] < zmin or z[i] > zmax:
             codes[i] = 3
@@ -100,7 +100,7 @@ class Simulation:
             + ("" if self.remove_density is None else
                f"; fluid outside {self.remove_density} kg/m^3 removed, at most "
                f"{self.remove_density_limit} particles"),
-            f"└── callbacks: " + (", ".join(f"{c.name} ({c.schedule})" for c in self.callbacks) or "none"),
+            "└── callbacks: " + (", ".join(f"{c.name} ({c.schedule})" for c in self.callbacks) or "none"),
         ]
         return "\n".join(lines)
 

@@ -5,6 +5,7 @@ import pytest
 
 from coastsph.filters import density_filter
 from coastsph.neighbours import Grid, sort_by_cell
+from coastsph.particles import FIXED, FLUID
 
 DX = 0.01
 H = 1.3 * DX
@@ -24,24 +25,24 @@ def _setup(field, jitter=0.1, seed=0, wall=True):
     X, Z = np.meshgrid(xs, zs)
     x = X.ravel() + rng.uniform(-jitter, jitter, X.size) * DX
     z = Z.ravel() + rng.uniform(-jitter, jitter, X.size) * DX
-    kind = np.zeros(x.size, dtype=np.int8)
+    kind = np.full(x.size, FLUID, dtype=np.int8)
     if wall:
         xw = (np.arange(-2, NX + 2) + 0.25) * DX
         x = np.concatenate([x, xw, xw + 0.5 * DX])
         z = np.concatenate([z, np.full(xw.size, -0.5 * DX), np.full(xw.size, -1.5 * DX)])
-        kind = np.concatenate([kind, np.ones(2 * xw.size, dtype=np.int8)])
+        kind = np.concatenate([kind, np.full(2 * xw.size, FIXED, dtype=np.int8)])
     rho = field(x, z)
     if wall:
         # boundary densities deliberately off the field: fluid sums must ignore them, and they
         # must come back unchanged
-        rho[kind != 0] = 1234.5 + np.arange(np.count_nonzero(kind != 0))
+        rho[kind != FLUID] = 1234.5 + np.arange(np.count_nonzero(kind != FLUID))
     mass = field(x, z) * DX * DX
     grid = Grid.covering(-3 * DX, (NX + 3) * DX, -3 * DX, (NZ + 3) * DX, 2.05 * H)
     order, cs = sort_by_cell(x, z, grid)
     x, z, rho, mass, kind = (np.ascontiguousarray(a[order]) for a in (x, z, rho, mass, kind))
     # distance of each particle's nominal site from the block boundary
     margin = np.minimum.reduce([x, NX * DX - x, z, NZ * DX - z])
-    fluid = kind == 0
+    fluid = kind == FLUID
     interior = fluid & (margin > 2.0 * H + 0.5 * DX)
     edge = fluid & (margin < DX)
     assert interior.sum() > 20 and edge.sum() > 20
@@ -69,7 +70,7 @@ def test_mls_reproduces_linear_field_at_edges(seed):
     x, z, rho, mass, kind, cs, grid, interior, edge = _setup(_field, seed=seed)
     out = _run(x, z, rho, mass, kind, cs, grid, True)
     exact = _field(x, z)
-    fluid = kind == 0
+    fluid = kind == FLUID
     np.testing.assert_allclose(out[fluid], exact[fluid], rtol=1e-9, atol=0.0)
 
 
@@ -77,13 +78,13 @@ def test_boundary_particles_keep_density():
     x, z, rho, mass, kind, cs, grid, interior, edge = _setup(_field)
     for use_mls in (True, False):
         out = _run(x, z, rho, mass, kind, cs, grid, use_mls)
-        assert np.array_equal(out[kind != 0], rho[kind != 0])
+        assert np.array_equal(out[kind != FLUID], rho[kind != FLUID])
 
 
 def test_shepard_reproduces_constant_field():
     const = lambda x, z: np.full_like(x, 1003.7)  # noqa: E731
     x, z, rho, mass, kind, cs, grid, interior, edge = _setup(const)
-    fluid = kind == 0
+    fluid = kind == FLUID
     out = _run(x, z, rho, mass, kind, cs, grid, False)
     np.testing.assert_allclose(out[fluid], 1003.7, rtol=1e-12, atol=0.0)
     out = _run(x, z, rho, mass, kind, cs, grid, True)
@@ -99,7 +100,7 @@ def test_shepard_does_not_reproduce_linear_field_at_edges():
     # on an unjittered lattice the interior is symmetric, so Shepard is (nearly) exact there
     assert err[interior].max() < 1e-10
     # and it still returns a weighted average of neighbouring values
-    fluid = kind == 0
+    fluid = kind == FLUID
     assert np.all(out[fluid] > _field(x, z)[fluid].min() - 1e-9)
     assert np.all(out[fluid] < _field(x, z)[fluid].max() + 1e-9)
 
@@ -109,7 +110,7 @@ def test_mls_corrects_a_perturbed_field():
     (and closer to the underlying linear field in the interior)."""
     x, z, rho, mass, kind, cs, grid, interior, edge = _setup(_field, seed=3)
     rng = np.random.default_rng(7)
-    fluid = kind == 0
+    fluid = kind == FLUID
     noisy = rho.copy()
     noisy[fluid] += rng.normal(0.0, 1.0, fluid.sum())
     out = _run(x, z, noisy, mass, kind, cs, grid, True)

@@ -1,7 +1,6 @@
 """Cell-linked-list neighbour search (neighbours.py) against brute force."""
 
 import numpy as np
-import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 

@@ -12,9 +12,10 @@ import math
 import numpy as np
 import pytest
 
+from coastsph.particles import FIXED, FLUID, MOVING
 from coastsph.eos import pressures, tait_b
-from coastsph.interaction import (N_PRM, P_ALPHA, P_AVISC, P_C0, P_CIDL2, P_CSDL2, P_EPS,
-                                  P_ETA2, P_G, P_GAMMA, P_H, P_NU0, P_RHO0, build_interaction)
+from coastsph.interaction import (CellList, Options, P_EPS, ParticleArrays, PressureArrays, Rates,
+                                  Stress, build_interaction, pack_params)
 from coastsph.neighbours import Grid, sort_by_cell
 
 DX = 0.01
@@ -28,22 +29,18 @@ COMBOS = [("laminar", True, True), ("laminar", True, False), ("laminar", False, 
 # ---------------------------------------------------------------------------- setup
 
 def _params(**over):
+    """Reference values and the model's prm array built from them by the shared pack_params
+    (density diffusion delta and artificial-pressure eps are set, so their entries are packed
+    and checked; each term only acts where its option is on)."""
     v = dict(h=H, nu0=0.01, avisc=0.1, c0=10.0, rho0=1000.0, gamma=7.0, g=9.81, eps=0.5,
-             cs_dl2=1e-3, ci_dl2=5e-4)
+             cs=math.sqrt(1e-3) / DX, ci=5e-4 / DX ** 2, delta=0.1, ap=0.2)
     v.update(over)
-    prm = np.zeros(N_PRM)
-    prm[P_H] = v["h"]
-    prm[P_ALPHA] = 7.0 / (4.0 * math.pi * v["h"] ** 2)
-    prm[P_NU0] = v["nu0"]
-    prm[P_AVISC] = v["avisc"]
-    prm[P_C0] = v["c0"]
-    prm[P_RHO0] = v["rho0"]
-    prm[P_GAMMA] = v["gamma"]
-    prm[P_G] = v["g"]
-    prm[P_EPS] = v["eps"]
-    prm[P_ETA2] = 0.01 * v["h"] ** 2
-    prm[P_CSDL2] = v["cs_dl2"]
-    prm[P_CIDL2] = v["ci_dl2"]
+    v["cs_dl2"] = (v["cs"] * DX) ** 2
+    v["ci_dl2"] = v["ci"] * DX ** 2
+    prm = pack_params(h=v["h"], c0=v["c0"], spacing=DX, rho0=v["rho0"], gamma=v["gamma"],
+                      g=v["g"], nu0=v["nu0"], alpha_visc=v["avisc"], xsph_eps=v["eps"],
+                      cs_smagorinsky=v["cs"], ci_blinn=v["ci"], density_diffusion=v["delta"],
+                      artificial_pressure=v["ap"])
     return v, prm
 
 
@@ -55,12 +52,12 @@ def _cluster(seed):
     sites.pop(rng.integers(0, 9))
     x = np.array([i * 1.1 * DX for i, _ in sites]) + rng.uniform(-0.15, 0.15, 8) * DX
     z = np.array([j * 1.1 * DX for _, j in sites]) + rng.uniform(-0.15, 0.15, 8) * DX
-    kind = np.array([0, 0, 0, 0, 0, 1, 1, 2], dtype=np.int8)
+    kind = np.array([FLUID] * 5 + [FIXED] * 2 + [MOVING], dtype=np.int8)
     rng.shuffle(kind)
     u = rng.normal(0.0, 1.0, 8)
     w = rng.normal(0.0, 1.0, 8)
-    u[kind == 1] = 0.0
-    w[kind == 1] = 0.0
+    u[kind == FIXED] = 0.0
+    w[kind == FIXED] = 0.0
     rho = 1000.0 + rng.uniform(-10.0, 10.0, 8)
     mass = 1000.0 * DX * DX * (1.0 + rng.uniform(-0.05, 0.05, 8))
     # a grid covering the cluster with cells of side >= 2h; offset so the cluster spans cells
@@ -101,12 +98,12 @@ def _dWdr_over_r(r, h):
     return -5.0 * alpha * (1.0 - q / 2.0) ** 3 / (h * h)
 
 
-def _reference(arrs, p, v, viscosity, sps, xsph):
+def _reference(arrs, p, v, viscosity, sps, xsph, diffusion=False, apress=False):
     x, z, u, w, rho, m, kind = arrs
     n = len(x)
     h = v["h"]
     eta2 = 0.01 * h * h
-    fluid = kind == 0
+    fluid = kind == FLUID
 
     def pair(a, b):
         rx, rz = x[a] - x[b], z[a] - z[b]
@@ -139,7 +136,7 @@ def _reference(arrs, p, v, viscosity, sps, xsph):
                           - (2.0 / 3.0) * v["ci_dl2"] * S2 * np.eye(2))
             tau[a] = T[0, 0], T[0, 1], T[1, 1]
 
-    terms = {k: np.zeros((n, 2)) for k in ("pressure", "laminar", "artificial", "sps")}
+    terms = {k: np.zeros((n, 2)) for k in ("pressure", "laminar", "artificial", "sps", "apress")}
     drho = np.zeros(n)
     xs = np.zeros((n, 2))
     vmax = np.zeros(n)
@@ -151,11 +148,23 @@ def _reference(arrs, p, v, viscosity, sps, xsph):
             uab = np.array([u[a] - u[b], w[a] - w[b]])
             if fluid[a] or fluid[b]:       # boundary-boundary pairs are skipped
                 drho[a] += m[b] * uab @ grad                                    # Eq. 12
+            if diffusion and fluid[a] and fluid[b]:       # delta-SPH, Fourtakas et al. (2019)
+                rho_h = v["rho0"] * v["g"] * (z[b] - z[a]) / v["c0"] ** 2
+                drho[a] += (2.0 * v["delta"] * h * v["c0"] * (rho[a] - rho[b] - rho_h)
+                            * (np.array([rx, rz]) @ grad) / (r * r + eta2) * m[b] / rho[b])
             if not fluid[a]:
                 continue
             udotr = uab @ np.array([rx, rz])
             vmax[a] = max(vmax[a], abs(h * udotr / (r * r + eta2)))
             terms["pressure"][a] -= m[b] * (p[a] / rho[a] ** 2 + p[b] / rho[b] ** 2) * grad  # Eq. 5
+            if apress:                                                          # Monaghan 2000
+                sa, sb = p[a] / rho[a] ** 2, p[b] / rho[b] ** 2
+                if sa > 0 and sb > 0:
+                    R = 0.01 * (sa + sb)
+                else:
+                    R = v["ap"] * (abs(min(sa, 0.0)) + abs(min(sb, 0.0)))
+                f = _W(r, h) / _W(DX, h)
+                terms["apress"][a] -= m[b] * R * f ** 4 * grad
             if viscosity == "laminar":                                          # Eq. 6
                 terms["laminar"][a] += (m[b] * 4.0 * v["nu0"] * (np.array([rx, rz]) @ grad)
                                         / ((rho[a] + rho[b]) * (r * r + eta2)) * uab)
@@ -184,24 +193,35 @@ def _reference(arrs, p, v, viscosity, sps, xsph):
 
 # ---------------------------------------------------------------------------- compiled run
 
-def _compiled(arrs, cs, grid, p, prm, viscosity, sps, xsph, stale_tau=None):
+def _run(arrs, cs, grid, p, prm, opts, tau=None):
+    """One compiled force evaluation with ``opts``; ``tau`` the SPS stress to use (lagged) or
+    left in the stress arrays (garbage that must be ignored).  Returns every output."""
     x, z, u, w, rho, m, kind = arrs
     n = len(x)
-    sps_pass, force_pass = build_interaction(viscosity, sps, xsph)
-    txx, txz, tzz, nut = (np.zeros(n) for _ in range(4))
-    if sps:
-        for a in (txx, txz, tzz, nut):
+    inter = build_interaction(opts)
+    st = Stress.zeros(n) if tau is None else Stress(*(np.ascontiguousarray(a) for a in tau),
+                                                    np.zeros(n))
+    if inter.sps_pass is not None:
+        for a in st:
             a[:] = np.nan  # must all be overwritten
-        sps_pass(x, z, u, w, rho, m, kind, cs, grid.xmin, grid.zmin, grid.cell, grid.ncx,
-                 grid.ncz, prm, txx, txz, tzz, nut)
-    elif stale_tau is not None:
-        txx[:], txz[:], tzz[:] = stale_tau
-    out = {k: np.full(n, np.nan) for k in ("ax", "az", "drho", "vx", "vz", "visc_max")}
-    force_pass(x, z, u, w, rho, p, m, kind, txx, txz, tzz, cs, grid.xmin, grid.zmin, grid.cell,
-               grid.ncx, grid.ncz, prm, out["ax"], out["az"], out["drho"], out["vx"], out["vz"],
-               out["visc_max"])
-    out.update(txx=txx, txz=txz, tzz=tzz, nut=nut)
-    return out
+        inter.sps_pass(ParticleArrays(*arrs), CellList.of(cs, grid), prm, st)
+    out = Rates(*(np.full(n, np.nan) for _ in range(6)))
+    grad = Stress(*(np.full(n, np.nan) for _ in range(4))) if opts.lagged else st
+    inter.force_pass(ParticleArrays(*arrs), PressureArrays.of(p, rho), st, CellList.of(cs, grid),
+                     prm, out, grad)
+    res = dict(out._asdict())
+    res.update(txx=st.txx, txz=st.txz, tzz=st.tzz, nut=st.nut)
+    if opts.lagged:
+        res.update(ntxx=grad.txx, ntxz=grad.txz, ntzz=grad.tzz, nnut=grad.nut)
+    return res
+
+
+def _compiled(arrs, cs, grid, p, prm, viscosity, sps, xsph, stale_tau=None, diffusion=False,
+              apress=False):
+    """The fresh-SPS force evaluation (a separate gradient pass when SPS is on)."""
+    opts = Options(viscosity=viscosity, sps=sps, sps_lagged=False, xsph=xsph,
+                   diffusion=diffusion, artificial_pressure=apress)
+    return _run(arrs, cs, grid, p, prm, opts, tau=None if sps else stale_tau)
 
 
 def _close(got, want, name):
@@ -238,7 +258,7 @@ def test_force_pass_matches_reference(viscosity, sps, xsph, seed, scenario):
         _close(got[name], ref[name], name)
 
     kind = arrs[6]
-    fluid = kind == 0
+    fluid = kind == FLUID
     # boundary particles: no acceleration, velocity unchanged, but density does change
     assert np.all(got["ax"][~fluid] == 0.0) and np.all(got["az"][~fluid] == 0.0)
     assert np.array_equal(got["vx"][~fluid], arrs[2][~fluid])
@@ -267,7 +287,7 @@ def test_sps_pass_boundary_zero_and_symmetry():
     arrs, cs, grid = _cluster(5)
     x, z, u, w, rho, m, kind = arrs
     got = _compiled(arrs, cs, grid, np.zeros(8), prm, "laminar", True, True)
-    fluid = kind == 0
+    fluid = kind == FLUID
     for k in ("txx", "txz", "tzz", "nut"):
         assert np.all(got[k][~fluid] == 0.0)
         assert np.all(got[k][fluid] != 0.0)
@@ -286,37 +306,63 @@ def test_sps_pass_boundary_zero_and_symmetry():
 
 
 def test_build_interaction_caches_and_rejects_unknown():
-    assert build_interaction("laminar", True, True) is build_interaction("laminar", True, True)
+    assert build_interaction(Options()) is build_interaction(Options())
+    assert build_interaction(Options(xsph=False)) is not build_interaction(Options())
     with pytest.raises(ValueError):
-        build_interaction("nonsense", True, True)
+        Options(viscosity="nonsense")
+
+
+def test_pack_params_is_what_the_model_uses():
+    """The model's prm array is pack_params of its physics (one definition for both)."""
+    from coastsph.interaction import N_PRM, PARAMS, P_AP_IWDP, P_DD, P_DDH, physics_params
+    from coastsph.params import PhysicsParams
+    ph = PhysicsParams(density_diffusion=0.1, artificial_pressure=0.2)
+    prm = physics_params(ph, 1.4 * DX, 12.0, DX)
+    assert prm.shape == (N_PRM,) and len(PARAMS) == N_PRM and np.all(np.isfinite(prm))
+    np.testing.assert_allclose(prm[P_DD], 2.0 * 0.1 * 1.4 * DX * 12.0)
+    np.testing.assert_allclose(prm[P_DDH], 1000.0 * 9.81 / 144.0)
+    np.testing.assert_allclose(prm[P_AP_IWDP], 1.0 / _W(DX, 1.4 * DX))
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+@pytest.mark.parametrize("diffusion,apress", [(True, False), (False, True), (True, True)])
+def test_optional_terms_match_reference(diffusion, apress, seed):
+    """Density diffusion (delta-SPH with the hydrostatic correction) and Monaghan's artificial
+    pressure, each against the plain reference loop, with and without the other; negative
+    pressures on some particles so that both branches of the artificial pressure act."""
+    v, prm = _params()
+    arrs, cs, grid = _cluster(seed)
+    p = _tait(arrs[4], v)
+    assert (p < 0).any() and (p > 0).any()
+    got = _compiled(arrs, cs, grid, p, prm, "laminar", True, True, diffusion=diffusion,
+                    apress=apress)
+    ref = _reference(arrs, p, v, "laminar", True, True, diffusion=diffusion, apress=apress)
+    for name in ("ax", "az", "drho", "vx", "vz", "visc_max", "txx", "txz", "tzz", "nut"):
+        _close(got[name], ref[name], name)
+    plain = _reference(arrs, p, v, "laminar", True, True)
+    fluid = arrs[6] == FLUID
+    if diffusion:   # the term is large enough to be seen
+        assert np.abs(ref["drho"] - plain["drho"])[fluid].max() > 1e-3 * np.abs(plain["drho"]).max()
+    if apress:
+        assert np.abs(ref["terms"]["apress"][fluid]).max() > 1e-3 * np.abs(plain["ax"]).max()
 
 
 @pytest.mark.parametrize("viscosity,xsph", [("laminar", True), ("laminar", False),
                                             ("artificial", True)])
 def test_lagged_force_pass_consistent(viscosity, xsph):
-    """``force_pass.lagged`` (SPS stress taken from inputs, the next stress gathered in the same
+    """The lagged force pass (SPS stress taken from inputs, the next stress gathered in the same
     walk) gives the forces of the reference with the given stress and returns the stress that
-    ``sps_pass`` computes for the current state."""
-    sps_pass, force_pass = build_interaction(viscosity, True, xsph)
-    lagged = getattr(force_pass, "lagged", None)
-    if lagged is None:
-        pytest.skip("no lagged SPS variant in this version")
+    the fresh gradient pass computes for the current state."""
     v, prm = _params()
     if not xsph:
         prm[P_EPS] = 0.0
         v["eps"] = 0.0
     arrs, cs, grid = _cluster(3)
-    x, z, u, w, rho, m, kind = arrs
-    p = _tait(rho, v)
-    n = len(x)
+    p = _tait(arrs[4], v)
     ref = _reference(arrs, p, v, viscosity, True, xsph)
-    txx, txz, tzz = (np.ascontiguousarray(ref[k]) for k in ("txx", "txz", "tzz"))
-    out = {k: np.full(n, np.nan) for k in ("ax", "az", "drho", "vx", "vz", "visc_max",
-                                           "ntxx", "ntxz", "ntzz", "nnut")}
-    irho2 = 1.0 / (rho * rho)
-    lagged(x, z, u, w, rho, p, p * irho2, irho2, m, kind, txx, txz, tzz, cs, grid.xmin, grid.zmin, grid.cell,
-           grid.ncx, grid.ncz, prm, out["ax"], out["az"], out["drho"], out["vx"], out["vz"],
-           out["visc_max"], out["ntxx"], out["ntxz"], out["ntzz"], out["nnut"])
+    opts = Options(viscosity=viscosity, sps=True, sps_lagged=True, xsph=xsph)
+    assert build_interaction(opts).sps_pass is None      # one walk per evaluation
+    out = _run(arrs, cs, grid, p, prm, opts, tau=[ref[k] for k in ("txx", "txz", "tzz")])
     for name in ("ax", "az", "drho", "vx", "vz", "visc_max"):
         _close(out[name], ref[name], name)
     for name in ("txx", "txz", "tzz", "nut"):
@@ -334,10 +380,10 @@ def _strip(seed, drift):
     x = np.repeat(np.arange(nx) * DX, nz) + rng.uniform(-0.2, 0.2, nx * nz) * DX
     z = np.tile(np.arange(nz) * DX, nx) + rng.uniform(-0.2, 0.2, nx * nz) * DX
     n = x.size
-    kind = np.where(z < 0.5 * DX, 1, 0).astype(np.int8)          # bottom row: fixed boundary
-    kind[(kind == 0) & (rng.uniform(size=n) < 0.05)] = 2          # a few moving ones
-    u = rng.normal(0.0, 1.0, n) * (kind != 1)
-    w = rng.normal(0.0, 1.0, n) * (kind != 1)
+    kind = np.where(z < 0.5 * DX, FIXED, FLUID).astype(np.int8)          # bottom row: fixed boundary
+    kind[(kind == FLUID) & (rng.uniform(size=n) < 0.05)] = MOVING          # a few moving ones
+    u = rng.normal(0.0, 1.0, n) * (kind != FIXED)
+    w = rng.normal(0.0, 1.0, n) * (kind != FIXED)
     rho = 1000.0 + rng.uniform(-10.0, 10.0, n)
     mass = 1000.0 * DX * DX * (1.0 + rng.uniform(-0.05, 0.05, n))
     grid = Grid.covering(-DX, nx * DX, -DX, nz * DX, 2.1 * H)
@@ -372,21 +418,11 @@ def test_pair_walk_many_blocks_with_drift(lagged, seed):
     the reference's forces, density rates and (lagged) next SPS stress."""
     v, prm = _params()
     arrs, cs, grid = _strip(seed, 0.049 * H)
-    x, z, u, w, rho, m, kind = arrs
-    n = len(x)
-    p = _tait(rho, v)
+    p = _tait(arrs[4], v)
     ref = _reference(arrs, p, v, "laminar", True, True)
-    sps_pass, force_pass = build_interaction("laminar", True, True)
-    out = {k: np.full(n, np.nan) for k in ("ax", "az", "drho", "vx", "vz", "visc_max",
-                                           "ntxx", "ntxz", "ntzz", "nnut")}
-    irho2 = 1.0 / (rho * rho)
-    txx, txz, tzz = (np.ascontiguousarray(ref[k]) for k in ("txx", "txz", "tzz"))
-    impl = force_pass.lagged if lagged else force_pass.impl
-    nt = [out[k] for k in ("ntxx", "ntxz", "ntzz", "nnut")] if lagged else [txx, txz, tzz,
-                                                                             out["visc_max"]]
-    impl(x, z, u, w, rho, p, p * irho2, irho2, m, kind, txx, txz, tzz, cs, grid.xmin, grid.zmin,
-         grid.cell, grid.ncx, grid.ncz, prm, out["ax"], out["az"], out["drho"], out["vx"],
-         out["vz"], out["visc_max"], *nt)
+    opts = Options(sps=True, sps_lagged=lagged)
+    tau = [ref[k] for k in ("txx", "txz", "tzz")] if lagged else None
+    out = _run(arrs, cs, grid, p, prm, opts, tau=tau)
     for name in ("ax", "az", "drho", "vx", "vz", "visc_max"):
         _close(out[name], ref[name], name)
     if lagged:
