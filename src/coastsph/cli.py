@@ -48,6 +48,8 @@ def _load(case: str, sets: list[str], flags=()):
         return load_case(case, sets)
     except ConfigError as e:
         _fail(_annotate(str(e), flags))
+    except (RecursionError, MemoryError) as e:   # load_case turns these into ConfigError; a net
+        _fail(f"case = {case[:200]!r}: cannot load it ({type(e).__name__})")
 
 
 def _build(c):

@@ -29,6 +29,7 @@ import numpy as np
 
 from .errors import ConfigError
 from .particles import FIXED, FLUID, MOVING, Particles
+from .wavemakers import paddle_x, validate_wavemaker
 
 FLUME_GROUP = 1          # boundary group of the flume walls and bed
 FIRST_STRUCTURE_GROUP = 2  # structures are numbered from here in case order
@@ -188,17 +189,7 @@ def validate_case_geometry(case) -> None:
         if p.name in pnames:
             raise ValueError(f"{key}.name = {p.name!r}: name used twice")
         pnames.add(p.name)
-        if hasattr(p, "x") and not 0 <= p.x <= L:
-            raise ValueError(f"{key}.x = {p.x} m ({p.name!r}) is outside the flume [0, {L}] m")
-        if hasattr(p, "z") and not zb <= p.z <= H:
-            raise ValueError(f"{key}.z = {p.z} m ({p.name!r}) is outside the flume [{zb}, {H}] m")
-        if case.wavemaker is not None:
-            names = names | {"paddle"}
-        if p.type == "force" and p.structure not in names | {"flume"}:
-            import difflib
-            near = difflib.get_close_matches(p.structure, sorted(names | {"flume"}), n=1)
-            hint = f" (did you mean {near[0]!r}?)" if near else ""
-            raise ValueError(f"{key}.structure = {p.structure!r}: no such structure{hint}")
+        p.check(case, key)   # each probe checks its own position and references (coastsph.probes)
     for i, dz in enumerate(case.damping):
         if dz.x0 < 0 or dz.x1 > L + 1e-9:
             raise ValueError(f"damping.{i} = [{dz.x0}, {dz.x1}] m is outside the flume [0, {L}] m")
@@ -206,76 +197,9 @@ def validate_case_geometry(case) -> None:
         validate_wavemaker(case)
     fluid_area = (lv - zb) * L if lv is not None else 0.0
     fluid_area += sum((b.x1 - b.x0) * (b.z1 - b.z0) for b in case.water.blocks)
-    n_est = fluid_area / dx ** 2 + 2 * (L + 2 * H) * case.physics.boundary_layers / dx
-    if n_est > 2.0e7:
+    n_est = fluid_area / dx / dx + 2 * (L + 2 * H) * case.physics.boundary_layers / dx
+    if not n_est <= 2.0e7:        # (also NaN, from numbers too large for a float)
         raise ValueError(f"spacing = {dx} m gives about {n_est:.3g} particles (more than 2e7)")
-
-
-def paddle_x(case) -> float:
-    """Rest position of the paddle face (m): ``wavemaker.x``, or the smallest multiple of the
-    spacing that keeps the paddle's back layers inside the flume over its whole stroke."""
-    wm = case.wavemaker
-    if wm.x is not None:
-        return float(wm.x)
-    amp = paddle_amplitude(case)
-    back = 0.0 if wm.wave == "solitary" else amp
-    dx = case.spacing
-    return math.ceil((back + (case.physics.boundary_layers if back > 0 else 0) * dx) / dx - 1e-9) * dx
-
-
-def paddle_amplitude(case) -> float:
-    """Largest paddle excursion from rest (m), from the wave-maker theory."""
-    from .wavemakers import make_wavemaker
-    wm = case.wavemaker
-    lv = case.water.level
-    h = lv - float(bed_z(case, wm.x or 0.0))
-    m = make_wavemaker(wm, h, lv, case.spacing, 0.0, 0.0, case.physics.gravity)
-    m = getattr(m, "target", m)
-    if wm.wave == "solitary":
-        return m.stroke
-    return m.amplitude
-
-
-def validate_wavemaker(case) -> None:
-    """Wave-maker checks, each naming its key: still water present, wave height below the depth
-    (and below the breaking limits), a readable paddle file, the paddle inside the flume."""
-    from pathlib import Path
-    from .waves.theory import wavelength
-    wm = case.wavemaker
-    lv = case.water.level
-    if lv is None:
-        raise ValueError("wavemaker: needs still water (water.level)")
-    x = wm.x if wm.x is not None else 0.0
-    h = lv - float(bed_z(case, x))
-    if h <= 0:
-        raise ValueError(f"wavemaker.x = {x} m: the bed there is above the still-water level")
-    if wm.height is not None:
-        if wm.height >= h:
-            raise ValueError(f"wavemaker.height = {wm.height} m is not smaller than the water depth "
-                             f"at the paddle, {h:.4g} m")
-        if wm.wave == "solitary" and wm.height > 0.78 * h:
-            raise ValueError(f"wavemaker.height = {wm.height} m: a solitary wave higher than 0.78 h "
-                             f"= {0.78 * h:.4g} m breaks at the paddle")
-        if wm.wave == "regular":
-            L = wavelength(wm.period, h, case.physics.gravity)
-            if wm.height / L > 0.142 * math.tanh(2 * math.pi * h / L):
-                raise ValueError(f"wavemaker.height = {wm.height} m: steeper than the Miche limit "
-                                 f"for T = {wm.period} s in h = {h:.4g} m (H/L = {wm.height / L:.3f})")
-    if wm.wave == "file":
-        f = Path(wm.file)
-        if not f.is_file():
-            raise ValueError(f"wavemaker.file = {wm.file!r}: no such file")
-        try:
-            d = np.loadtxt(f, comments="#", ndmin=2)
-        except ValueError as e:
-            raise ValueError(f"wavemaker.file = {wm.file!r}: not two columns of numbers ({e})") from None
-        if d.shape[1] < 2 or d.shape[0] < 2 or not np.all(np.isfinite(d[:, :2])) \
-                or not np.all(np.diff(d[:, 0]) > 0):
-            raise ValueError(f"wavemaker.file = {wm.file!r}: needs two finite columns, time increasing")
-    xp = paddle_x(case)
-    if xp + paddle_amplitude(case) > 0.5 * case.flume.length:
-        raise ValueError(f"wavemaker: the paddle (rest x = {xp:.4g} m, stroke "
-                         f"{paddle_amplitude(case):.4g} m) reaches past the middle of the flume")
 
 
 def _sample_ring(coords: np.ndarray, dx: float, phase: float) -> np.ndarray:

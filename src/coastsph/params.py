@@ -1,7 +1,10 @@
 """Every numerical and physical parameter of coastsph, with its unit and default, in one place.
 
-Each field carries ``description`` (one line) and ``unit`` (SI); ``coastsph show`` and the README
-table are generated from these models, so this file is the single source of truth.
+Each field carries ``description`` (one line) and ``unit`` (SI); ``coastsph show`` and the
+table in docs/parameters.md are generated from these models, so this file is the single source
+of truth - except for the probes, each of whose config model sits next to its class in :mod:`coastsph.probes` (the
+``Case.probes`` union is built from the registry there).  The shared base pieces
+(:class:`StrictModel`, the field helper, :data:`Point`) are in :mod:`coastsph.config`.
 Validation errors are turned into one-line messages naming the offending key by
 :func:`coastsph.errors.format_validation_error`.
 """
@@ -11,29 +14,21 @@ from __future__ import annotations
 import math
 from typing import Annotated, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import BaseModel, Field, field_validator, model_validator
 
+from .config import Point, StrictModel, param
+from .probes import PROBE_CONFIG_UNION, probe_types_text
+# the probes' config models, re-exported under the names they had when they were defined here
+from .probes.gauges import FrontConfig as FrontProbe  # noqa: F401
+from .probes.gauges import InundationConfig as InundationProbe  # noqa: F401
+from .probes.gauges import SurfaceConfig as SurfaceProbe  # noqa: F401
+from .probes.points import PressureConfig as PressureProbe  # noqa: F401
+from .probes.points import VelocityConfig as VelocityProbe  # noqa: F401
+from .probes.structures import ForceConfig as ForceProbe  # noqa: F401
+from .probes.structures import OvertoppingConfig as OvertoppingProbe  # noqa: F401
+from .wavemakers import WAVEMAKER_CONFIG_UNION, WaveMakerConfig  # noqa: F401 (re-export)
 
-def _f(default, unit: str, description: str, **kw):
-    return Field(default, description=description, json_schema_extra={"unit": unit}, **kw)
-
-
-class StrictModel(BaseModel):
-    """Base: unknown keys are errors; numbers must be finite; a boolean is not a number."""
-
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, validate_assignment=True)
-
-    @model_validator(mode="before")
-    @classmethod
-    def _no_bool_for_numbers(cls, data):
-        if isinstance(data, dict):
-            for k, v in data.items():
-                f = cls.model_fields.get(k)
-                if isinstance(v, bool) and f is not None:
-                    ann = f.annotation
-                    if ann is not bool and bool not in getattr(ann, "__args__", ()):
-                        raise ValueError(f"{k} = {v}: a number, not a boolean")
-        return data
+_f = param  # the field helper (coastsph.config.param) under its short local name
 
 
 class PhysicsParams(StrictModel):
@@ -65,6 +60,10 @@ class PhysicsParams(StrictModel):
     density_diffusion: float = _f(
         0.0, "-", "delta of the density diffusion term (Molteni & Colagrossi 2009, Fourtakas et al. "
         "2019 hydrostatic form; DualSPHysics uses 0.1); 0 = off, the paper's model", ge=0, le=1)
+    artificial_pressure: float = _f(
+        0.0, "-", "epsilon of Monaghan's (2000) artificial pressure against the tensile "
+        "instability (particles clumping where the pressure is negative; 0.2 recommended); "
+        "0 = off, the paper's model", ge=0, le=1)
     filter_every: int = _f(30, "steps", "apply the density filter every N steps (0 = never)", ge=0)
     boundary_layers: int = _f(3, "-", "number of staggered dynamic-boundary particle layers", ge=2, le=6)
 
@@ -94,9 +93,6 @@ class TimeParams(StrictModel):
             raise ValueError(f"time.remove_density_outside = {list(band)}: give [low, high] with "
                              f"0 < low < high (kg/m^3)")
         return self
-
-
-Point = tuple[float, float]
 
 
 class ScheduleConfig(StrictModel):
@@ -214,38 +210,9 @@ class WaterConfig(StrictModel):
         "is still water and no water block, else 0", ge=0, le=100)
 
 
-class WaveMakerConfig(StrictModel):
-    """A paddle of moving boundary particles at the seaward end (it replaces the left wall)."""
-
-    type: Literal["piston", "flap"] = _f("piston", "-", "piston (rigid, horizontal) or flap (hinged at the bed)")
-    wave: Literal["solitary", "regular", "file"] = _f(
-        "regular", "-", "solitary (Eq. 17-18), regular (Biesel, first or second order) or a paddle "
-        "signal from 'file'")
-    height: float | None = _f(None, "m", "target wave height H (H0 for a solitary wave)", gt=0)
-    period: float | None = _f(None, "s", "wave period T (regular waves)", gt=0)
-    ramp_periods: float = _f(2.0, "periods", "smooth start over this many periods (regular waves)", ge=0)
-    order: Literal[1, 2] = _f(1, "-", "2 adds Madsen's (1971) second-order correction (piston, regular)")
-    file: str | None = _f(None, "-", "paddle signal: two columns, time (s) and displacement (m, at "
-                          "the still-water level for a flap), relative to the case file")
-    x: float | None = _f(None, "m", "rest position of the paddle face; omitted: the smallest "
-                         "multiple of the spacing that keeps the paddle inside the flume", ge=0)
-    start_time: float = _f(0.0, "s", "the paddle is at rest until this time", ge=0)
-    active_absorption: bool = _f(False, "-", "absorb waves returning to the paddle (piston, regular "
-                                 "waves): U_c = sqrt(g/h) (eta_target - eta_measured)")
-
-    @model_validator(mode="after")
-    def _needs(self):
-        if self.wave in ("solitary", "regular") and self.height is None:
-            raise ValueError(f"height: a {self.wave} wave needs a height")
-        if self.wave == "regular" and self.period is None:
-            raise ValueError("period: a regular wave needs a period")
-        if self.wave == "file" and not self.file:
-            raise ValueError("file: wave = 'file' needs a file")
-        if self.active_absorption and (self.wave != "regular" or self.type != "piston"):
-            raise ValueError("active_absorption: only for a piston making regular waves")
-        if self.order == 2 and (self.wave != "regular" or self.type != "piston"):
-            raise ValueError("order = 2: only for a piston making regular waves")
-        return self
+# The wave makers' config models live next to their classes in coastsph.wavemakers; the
+# [wavemaker] union of them (discriminated by ``wave``, default "regular") comes from the
+# registry there (WAVEMAKER_CONFIG_UNION).  WaveMakerConfig is their base (the common keys).
 
 
 class DampingZone(StrictModel):
@@ -263,69 +230,9 @@ class DampingZone(StrictModel):
         return self
 
 
-class _Probe(StrictModel):
-    name: str = _f(..., "-", "probe name (a NetCDF coordinate value and a CSV column prefix)",
-                   min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.+-]+$")
-    data: str | None = _f(None, "-", "file of measurements (two columns: time s, value) to plot "
-                          "against, relative to the case file")
-    data_scale: float = _f(1.0, "-", "factor turning the data file's values into SI (0.01 for cm)")
-    data_time_shift: float = _f(0.0, "s", "added to the data file's times to put them on the run's clock")
-
-
-class SurfaceProbe(_Probe):
-    """Free-surface elevation z (m) at x: the highest z where the kernel-interpolated fluid
-    volume fraction sum_b V_b W reaches 0.5 (as DualSPHysics' surface gauges)."""
-
-    type: Literal["surface"] = "surface"
-    x: float = _f(..., "m", "x of the gauge")
-
-
-class InundationProbe(_Probe):
-    """Water depth (m) above the local ground (bed or structure) at x; 0 when dry."""
-
-    type: Literal["inundation"] = "inundation"
-    x: float = _f(..., "m", "x of the gauge")
-
-
-class PressureProbe(_Probe):
-    """Pressure (Pa) at a point, Shepard-normalised kernel interpolation over fluid only."""
-
-    type: Literal["pressure"] = "pressure"
-    x: float = _f(..., "m", "x of the point")
-    z: float = _f(..., "m", "z of the point")
-
-
-class VelocityProbe(_Probe):
-    """Velocity (u, w) (m/s) at a point, Shepard-normalised over fluid only."""
-
-    type: Literal["velocity"] = "velocity"
-    x: float = _f(..., "m", "x of the point")
-    z: float = _f(..., "m", "z of the point")
-
-
-class OvertoppingProbe(_Probe):
-    """Cumulative volume per metre width (m^3/m) that crossed the vertical section at x
-    (landward of a crest), and its rate (m^3/s per m)."""
-
-    type: Literal["overtopping"] = "overtopping"
-    x: float = _f(..., "m", "x of the section (place it at or landward of the crest)")
-
-
-class ForceProbe(_Probe):
-    """Force per metre width (N/m) that the water exerts on a named structure."""
-
-    type: Literal["force"] = "force"
-    structure: str = _f(..., "-", "name of the structure ('flume' for the flume walls and bed)")
-
-
-class FrontProbe(_Probe):
-    """Largest x (m) of water within 2.5 spacings of the ground (a dam-break surge front)."""
-
-    type: Literal["front"] = "front"
-
-
-Probe = Annotated[Union[SurfaceProbe, InundationProbe, PressureProbe, VelocityProbe,
-                        OvertoppingProbe, ForceProbe, FrontProbe], Field(discriminator="type")]
+# The probes' config models live next to their classes in coastsph.probes; the union of them
+# (discriminated by ``type``) comes from the registry there.
+Probe = PROBE_CONFIG_UNION
 
 
 class ImagesConfig(ScheduleConfig):
@@ -383,13 +290,12 @@ class Case(StrictModel):
     structures: list[Structure] = _f([], "-", "solid structures [[structures]] (type seawall, "
                                      "breakwater or polygon)")
     water: WaterConfig = Field(default_factory=WaterConfig)
-    wavemaker: WaveMakerConfig | None = _f(None, "-", "[wavemaker]: a paddle at the seaward end "
-                                           "(omitted: none)")
+    wavemaker: WAVEMAKER_CONFIG_UNION | None = _f(
+        None, "-", "[wavemaker]: a paddle at the seaward end (omitted: none)")
     damping: list[DampingZone] = _f([], "-", "damping zones [[damping]] (numerical beaches)")
     physics: PhysicsParams = Field(default_factory=PhysicsParams)
     time: TimeParams = Field(default_factory=TimeParams)
-    probes: list[Probe] = _f([], "-", "probes [[probes]] (type surface, inundation, pressure, "
-                             "velocity, overtopping, force, front)")
+    probes: list[Probe] = _f([], "-", f"probes [[probes]] (type {probe_types_text()})")
     output: OutputConfig = Field(default_factory=OutputConfig)
     validation: ValidationConfig = Field(default_factory=ValidationConfig)
 
@@ -451,6 +357,6 @@ def _rows(model, prefix: str, note: str = "", only=None, skip=()) -> list[str]:
 
 
 def parameter_table() -> str:
-    """Markdown table of every case key: key, default, unit, meaning (README, ``coastsph params``)."""
+    """Markdown table of every case key: key, default, unit, meaning (docs/parameters.md, ``coastsph params``)."""
     lines = ["| key | default | unit | meaning |", "|---|---|---|---|"]
     return "\n".join(lines + _rows(Case, ""))

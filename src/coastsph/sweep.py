@@ -10,9 +10,10 @@ machine, ``dask worker tcp://host:8786 --nthreads 1``).
 Rerunning the same sweep skips finished members, resumes interrupted ones from their checkpoints
 and does not retry members that failed (``--retry-failed`` does).  A failing member records its
 error and does not stop the others.  The results are one xarray Dataset indexed by the varied
-keys - per gauge the maximum elevation and Hm0, the overtopped volume, the peak force, the
-largest front position (run-up), the wall time and the status - written to ``sweep.nc`` with a
-figure per summary (``sweep_<name>.png``).
+keys - the wall time, the status and the probes' summaries (each probe type declares its own in
+``summaries`` and computes them in ``summarize``, see :mod:`coastsph.probes`: per gauge the
+maximum elevation and Hm0, the overtopped volume, the peak force, the largest front position
+(run-up)) - written to ``sweep.nc`` with a figure per summary (``sweep_<name>.png``).
 """
 
 from __future__ import annotations
@@ -119,10 +120,24 @@ def run_member(case: str, sets: list[str], folder: str, threads: int = 1) -> dic
         return {"folder": str(folder), "status": "failed", "error": msg}
 
 
+def _summaries():
+    """Every probe type's declared sweep summaries, in registry order (one per name)."""
+    from .probes import PROBE_TYPES
+    out = {}
+    for cls in PROBE_TYPES:
+        for sm in cls.summaries:
+            out.setdefault(sm.name, sm)
+    return out
+
+
 def summarize_member(folder: Path) -> dict:
-    """Summary numbers of one finished member from its probes.nc and summary.json."""
+    """Summary numbers of one finished member from its probes.nc (each probe type's
+    ``summarize``: name -> float, or probe name -> float for a per-probe summary) and its
+    summary.json (``wall_s``)."""
     import xarray as xr
-    out: dict = {"gauges": {}}
+
+    from .probes import PROBE_TYPES
+    out: dict = {}
     s = folder / "summary.json"
     if s.is_file():
         sj = json.loads(s.read_text())
@@ -130,31 +145,21 @@ def summarize_member(folder: Path) -> dict:
     nc = folder / "probes.nc"
     if not nc.is_file():
         return out
-    from .waves import spectrum
     with xr.open_dataset(nc) as ds:
-        t = ds.time.values
-        if "elevation" in ds:
-            ev = "eta" if "eta" in ds else "elevation"
-            for j, g in enumerate(ds["surface_gauge"].values):
-                e = ds[ev].values[:, j]
-                hm0 = spectrum(t, e).Hm0 if t.size > 8 else math.nan
-                out["gauges"][str(g)] = (float(np.nanmax(e)), hm0)
-        if "overtopped_volume" in ds:
-            out["overtopped_volume"] = float(np.nanmax(ds["overtopped_volume"].values[-1]))
-        if "fx" in ds:
-            out["peak_force"] = float(np.nanmax(np.abs(ds["fx"].values)))
-        if "front" in ds:
-            out["max_front"] = float(np.nanmax(ds["front"].values))
+        if ds.sizes.get("time", 0) == 0:      # stopped before the first sample
+            return out
+        for cls in PROBE_TYPES:
+            out.update(cls.summarize(ds))
     return out
 
 
 def gather(axes: list[Axis], folders: list[Path], statuses: list[str], errors: list[str]):
-    """The sweep's xarray Dataset: dimensions = the varied keys (and ``gauge``)."""
+    """The sweep's xarray Dataset: dimensions = the varied keys (and those of the per-probe
+    summaries, e.g. ``gauge``)."""
     import xarray as xr
     shape = tuple(len(a.values) for a in axes)
     dims = [a.key for a in axes]
     sums = [summarize_member(f) for f in folders]
-    gauges = sorted({g for s in sums for g in s["gauges"]})
     def grid(fn):
         return np.array([fn(s) for s in sums], dtype=float).reshape(shape)
     coords = {}
@@ -165,18 +170,24 @@ def gather(axes: list[Axis], folders: list[Path], statuses: list[str], errors: l
     ds["status"] = (dims, np.array(statuses, dtype=object).reshape(shape))
     ds["error"] = (dims, np.array(errors, dtype=object).reshape(shape))
     ds["wall_time"] = (dims, grid(lambda s: s.get("wall_s", math.nan)), {"units": "s"})
-    ds["overtopped_volume"] = (dims, grid(lambda s: s.get("overtopped_volume", math.nan)),
-                               {"units": "m^3/m", "long_name": "final overtopped volume, largest section"})
-    ds["peak_force"] = (dims, grid(lambda s: s.get("peak_force", math.nan)),
-                        {"units": "N/m", "long_name": "largest |fx| of any force probe"})
-    ds["max_runup"] = (dims, grid(lambda s: s.get("max_front", math.nan)),
-                       {"units": "m", "long_name": "largest front position (front probes)"})
-    if gauges:
-        ds.coords["gauge"] = ("gauge", np.array(gauges, dtype=object))
-        for j, name in enumerate(("max_elevation", "Hm0")):
-            arr = np.array([[s["gauges"].get(g, (math.nan, math.nan))[j] for g in gauges]
-                            for s in sums], dtype=float).reshape(shape + (len(gauges),))
-            ds[name] = (dims + ["gauge"], arr, {"units": "m"})
+    summaries = _summaries()
+    on_dim: dict = {}                    # per-probe summaries: dimension -> the probe names
+    for name, sm in summaries.items():
+        if sm.dim is not None:
+            on_dim.setdefault(sm.dim, set()).update(k for s in sums for k in s.get(name, {}))
+    for name, sm in summaries.items():
+        attrs = {"units": sm.units, "long_name": sm.long_name}
+        if sm.dim is None:               # one number per member (NaN where it has no such probe)
+            ds[name] = (dims, grid(lambda s, n=name: s.get(n, math.nan)), attrs)
+            continue
+        probes = sorted(on_dim[sm.dim])
+        if not probes:                   # no member has such a probe
+            continue
+        if sm.dim not in ds.coords:
+            ds.coords[sm.dim] = (sm.dim, np.array(probes, dtype=object))
+        arr = np.array([[s.get(name, {}).get(k, math.nan) for k in probes] for s in sums],
+                       dtype=float).reshape(shape + (len(probes),))
+        ds[name] = (dims + [sm.dim], arr, attrs)
     ds["member"] = (dims, np.array([f.name for f in folders], dtype=object).reshape(shape))
     return ds
 
@@ -188,12 +199,13 @@ def plot_summaries(ds, out: Path) -> list[Path]:
     dims = [d for d in ds["status"].dims]
     x = dims[0]
     paths = []
-    for var in ("max_elevation", "Hm0", "overtopped_volume", "peak_force", "max_runup", "wall_time"):
+    for var in [*_summaries(), "wall_time"]:
         if var not in ds or not np.isfinite(ds[var].values.astype(float)).any():
             continue
         da = ds[var]
-        if "gauge" in da.dims:
-            da = da.max("gauge")
+        extra = [d for d in da.dims if d not in dims]    # a per-probe summary: the largest
+        if extra:
+            da = da.max(extra)
         fig, ax = plt.subplots(figsize=(6, 4), dpi=100)
         if len(dims) == 1:
             ax.plot(ds[x].values, da.values, "o-")

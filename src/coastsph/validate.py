@@ -38,8 +38,10 @@ def _series(ds, probe) -> tuple[np.ndarray, np.ndarray, str, str]:
     for var in ds.data_vars:
         if ds[var].ndim == 2 and probe.name in list(ds[ds[var].dims[1]].values):
             fam = ds[var].dims[1]
-            if probe.type == "surface" and "eta" in ds and fam == "surface_gauge":
-                var = "eta"
+            from .probes import REGISTRY
+            pref = REGISTRY[probe.type].data_variable
+            if pref is not None and pref in ds and fam in ds[pref].dims:
+                var = pref
             return ds.time.values, ds[var].sel({fam: probe.name}).values, var, ds[var].attrs.get("units", "")
     raise KeyError(probe.name)
 
@@ -100,9 +102,8 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import xarray as xr
-    from .plotting import _read_frame, _vtk_frames
+    from .plotting import read_frame, scatter_particles, vtk_frames
     from .waves import agreement
-    from .writers import scatter_particles
     run_dir = Path(run_dir)
     summary = run_dir / "summary.json"
     s = json.loads(summary.read_text()) if summary.is_file() else None
@@ -267,7 +268,7 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
     if extra:
         lines += ["| result | value |", "|---|---|"] + extra + [""]
     # snapshots and free-surface profiles
-    frames = _vtk_frames(run_dir)
+    frames = vtk_frames(run_dir)
     snaps = case.validation.snapshot_times
     if frames and snaps:
         off = shift if shift is not None else 0.0
@@ -280,7 +281,7 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
             if case.structures else 0.0
         for i, ts in enumerate(snaps):
             k = int(np.argmin(np.abs(ft - (ts + off))))
-            x, z, dat = _read_frame(frames[k][1])
+            x, z, dat = read_frame(frames[k][1])
             ax = axes[i, 0]
             fl = dat["kind"] == FLUID
             view = x >= xa - 1e-9

@@ -9,7 +9,7 @@ import shapely
 from coastsph import build, load_case
 from coastsph.casefile import validate_case
 from coastsph.errors import ConfigError
-from coastsph.geometry import FlumeGeometry, _trapezoid_points, check_particles, fluid_block, tank
+from coastsph.geometry import _trapezoid_points, check_particles, fluid_block, tank
 from coastsph.particles import FIXED, FLUID
 
 

@@ -121,7 +121,6 @@ def test_front_of_the_dam_break_column():
 def test_density_diffusion_leaves_hydrostatics_alone_and_smooths_a_bump():
     """The delta-SPH option (not the paper's model): with the Fourtakas hydrostatic correction a
     hydrostatic column is not diffused; a density bump is."""
-    from coastsph.model import Model
     out = {}
     for delta in (0.0, 0.1):
         c = flat_case(physics={"density_diffusion": delta})

@@ -1,14 +1,76 @@
-"""What every probe shares: the sampling context and the probe interface."""
+"""What every probe shares: its config model's base (:class:`ProbeConfig`, with
+:class:`AtXConfig` and :class:`AtPointConfig` for probes placed at an x or at a point), the
+sampling context and the probe interface (:class:`Probe`, whose ``config_model`` names the config
+model and whose ``summaries``/``summarize`` give a sweep its per-member numbers)."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import ClassVar
 
 import numpy as np
 
+from ..config import StrictModel, param
 from ..kernels import wendland_alpha
 from ..neighbours import sort_by_cell
+
+
+class ProbeConfig(StrictModel):
+    """The keys every ``[[probes]]`` entry has.  A probe type's model subclasses this and adds
+    ``type: Literal["<key>"] = "<key>"`` (its key in case files) and its own keys."""
+
+    marker_colour: ClassVar[str] = "k"   # colour of its mark in ``coastsph plot-geometry``
+
+    name: str = param(..., "-", "probe name (a NetCDF coordinate value and a CSV column prefix)",
+                      min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.+-]+$")
+    data: str | None = param(None, "-", "file of measurements (two columns: time s, value) to plot "
+                             "against, relative to the case file")
+    data_scale: float = param(1.0, "-", "factor turning the data file's values into SI (0.01 for cm)")
+    data_time_shift: float = param(0.0, "s", "added to the data file's times to put them on the "
+                                   "run's clock")
+
+    def position(self) -> tuple[float | None, float | None]:
+        """(x, z) where the probe is drawn; None for a coordinate it does not have (an x only:
+        a vertical line; neither: not drawn)."""
+        return None, None
+
+    def check(self, case, key: str) -> None:
+        """Raise ValueError, one line naming ``key`` (e.g. 'probes.3') and the value, if this probe
+        does not fit ``case`` (outside the flume, an unknown structure); called by
+        :func:`coastsph.geometry.validate_case_geometry` after the names are checked unique."""
+
+
+class AtXConfig(ProbeConfig):
+    """A probe at a vertical line x (m), inside the flume."""
+
+    x: float = param(..., "m", "x of the probe")
+
+    def position(self):
+        return self.x, None
+
+    def check(self, case, key: str) -> None:
+        super().check(case, key)
+        L = case.flume.length
+        if not 0 <= self.x <= L:
+            raise ValueError(f"{key}.x = {self.x} m ({self.name!r}) is outside the flume [0, {L}] m")
+
+
+class AtPointConfig(AtXConfig):
+    """A probe at a point (x, z) (m), inside the flume and not below the lowest bed point."""
+
+    z: float = param(..., "m", "z of the probe")
+
+    def position(self):
+        return self.x, self.z
+
+    def check(self, case, key: str) -> None:
+        super().check(case, key)
+        from ..geometry import bed_z
+        H = case.flume.height
+        zb = float(bed_z(case, np.linspace(0, case.flume.length, 2001)).min())
+        if not zb <= self.z <= H:
+            raise ValueError(f"{key}.z = {self.z} m ({self.name!r}) is outside the flume [{zb}, {H}] m")
 
 
 def read_measurements(path, scale: float = 1.0, time_shift: float = 0.0) -> np.ndarray:
@@ -69,16 +131,46 @@ class Variable:
     description: str
 
 
+@dataclass(frozen=True)
+class Summary:
+    """One number a sweep keeps per member (a variable of ``sweep.nc``): a scalar, or with ``dim``
+    one value per probe of the type, on that dimension (its coordinate holds the probe names)."""
+
+    name: str
+    units: str
+    long_name: str
+    dim: str | None = None
+
+
 @dataclass
 class Probe:
-    """A probe: ``family`` names its NetCDF dimension (probes of one type share it),
+    """A probe: ``config_model`` is its config model (whose ``type`` literal is the probe's key
+    in case files), ``family`` names its NetCDF dimension (probes of one type share it),
     ``variables`` what each sample holds, ``coords`` per-probe values stored as coordinates
-    (e.g. its x).  ``sample(ctx)`` returns one float per variable."""
+    (e.g. its x).  ``sample(ctx)`` returns one float per variable.  ``summaries`` declares what
+    :meth:`summarize` takes from a finished run's ``probes.nc`` for a sweep."""
+
+    config_model: ClassVar[type[ProbeConfig]] = ProbeConfig
+    summaries: ClassVar[tuple[Summary, ...]] = ()
+    #: the variable a measurement file is compared with (None: the probe's first variable)
+    data_variable: ClassVar[str | None] = None
 
     config: object
     built: object
     family: str = "probe"
     variables: list = field(default_factory=list)
+
+    @classmethod
+    def key(cls) -> str:
+        """The probe's ``type`` in case files (the default of its config model's ``type``)."""
+        return cls.config_model.model_fields["type"].default
+
+    @classmethod
+    def summarize(cls, ds) -> dict:
+        """The ``summaries`` of one run from its probes dataset (xarray): name -> a float, or for
+        a summary with ``dim`` a dict probe name -> float; a name left out (no such probe in
+        the run) is NaN in the sweep."""
+        return {}
 
     @property
     def name(self) -> str:

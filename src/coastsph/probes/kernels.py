@@ -7,6 +7,7 @@ from numba import njit, prange
 
 from ..kernels import wendland_fac, wendland_w
 from ..neighbours import stencil
+from ..particles import FLUID
 from ..terms.pressure import pressure_pair
 from ..terms.viscosity import laminar_pair
 
@@ -29,7 +30,7 @@ def interpolate_fluid(px, pz, x, z, rho, mass, kind, p, u, w, cell_start, xmin, 
         for cx in range(cx0, cx1):
             col = cx * ncz
             for b in range(cell_start[col + cz0], cell_start[col + cz1]):
-                if kind[b] != 0:
+                if kind[b] != FLUID:
                     continue
                 dx = px[i] - x[b]
                 dz = pz[i] - z[b]
@@ -60,7 +61,7 @@ def boundary_forces(x, z, u, w, rho, p, mass, kind, group, gid, cell_start, xmin
     inv = 1.0 / cell
     r2max = 4.0 * h * h
     for b in prange(n):
-        if kind[b] == 0 or group[b] != gid:
+        if kind[b] == FLUID or group[b] != gid:
             continue
         cx0, cx1, cz0, cz1 = stencil(x[b], z[b], xmin, zmin, inv, ncx, ncz)
         fx = 0.0
@@ -69,7 +70,7 @@ def boundary_forces(x, z, u, w, rho, p, mass, kind, group, gid, cell_start, xmin
         for cx in range(cx0, cx1):
             col = cx * ncz
             for a in range(cell_start[col + cz0], cell_start[col + cz1]):
-                if kind[a] != 0:
+                if kind[a] != FLUID:
                     continue
                 dx = x[a] - x[b]
                 dz = z[a] - z[b]

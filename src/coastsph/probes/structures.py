@@ -1,11 +1,42 @@
-"""Overtopping sections and forces on structures."""
+"""Overtopping sections and forces on structures (each a config model and a probe class)."""
 
 from __future__ import annotations
 
+import difflib
+from typing import Literal
+
 import numpy as np
 
+from ..config import param
 from ..particles import FLUID
-from .base import Probe, Variable
+from .base import AtXConfig, Probe, ProbeConfig, Summary, Variable
+
+
+class OvertoppingConfig(AtXConfig):
+    """Cumulative volume per metre width (m^3/m) that crossed the vertical section at x
+    (landward of a crest), and its rate (m^3/s per m)."""
+
+    marker_colour = "tab:orange"
+
+    type: Literal["overtopping"] = "overtopping"
+    x: float = param(..., "m", "x of the section (place it at or landward of the crest)")
+
+
+class ForceConfig(ProbeConfig):
+    """Force per metre width (N/m) that the water exerts on a named structure."""
+
+    type: Literal["force"] = "force"
+    structure: str = param(..., "-", "name of the structure ('flume' for the flume walls and bed)")
+
+    def check(self, case, key: str) -> None:
+        super().check(case, key)
+        names = {s.name for s in case.structures} | {"flume"}
+        if case.wavemaker is not None:
+            names.add("paddle")
+        if self.structure not in names:
+            near = difflib.get_close_matches(self.structure, sorted(names), n=1)
+            hint = f" (did you mean {near[0]!r}?)" if near else ""
+            raise ValueError(f"{key}.structure = {self.structure!r}: no such structure{hint}")
 
 
 def landward_volume(model, x: float) -> float:
@@ -23,6 +54,9 @@ class OvertoppingSection(Probe):
     """Cumulative overtopped volume V(t) = (water landward of x now) - (at t = 0), and its rate
     dV/dt between samples; with the section at or landward of a crest, water reaches the far side
     only over the crest."""
+
+    config_model = OvertoppingConfig
+    summaries = (Summary("overtopped_volume", "m^3/m", "final overtopped volume, largest section"),)
 
     def __init__(self, config, built):
         super().__init__(config, built, "overtopping_section",
@@ -52,11 +86,20 @@ class OvertoppingSection(Probe):
         self.last = (m.time, v)
         return (v, rate)
 
+    @classmethod
+    def summarize(cls, ds):
+        if "overtopped_volume" not in ds:
+            return {}
+        return {"overtopped_volume": float(np.nanmax(ds["overtopped_volume"].values[-1]))}
+
 
 class StructureForce(Probe):
     """Force per metre width (N/m) of the water on a structure's boundary particles: the reaction
     to the pressure and laminar viscous pair forces they exert on the fluid (DualSPHysics'
     force gauges sum the same accelerations over the boundary particles)."""
+
+    config_model = ForceConfig
+    summaries = (Summary("peak_force", "N/m", "largest |fx| of any force probe"),)
 
     def __init__(self, config, built):
         super().__init__(config, built, "force_probe",
@@ -72,3 +115,7 @@ class StructureForce(Probe):
                             s["group"], self.gid, s["cell_start"], *ctx.grid_args, ctx.h, ctx.alpha,
                             m.physics.nu0, 0.01 * ctx.h * ctx.h)
         return (float(np.sum(f[:, 0])), float(np.sum(f[:, 1])))
+
+    @classmethod
+    def summarize(cls, ds):
+        return {"peak_force": float(np.nanmax(np.abs(ds["fx"].values)))} if "fx" in ds else {}
