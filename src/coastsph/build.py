@@ -47,14 +47,10 @@ def build(case: Case, check: bool = True, settle: bool = True) -> Built:
     dom = Domain(-margin, L + margin, zb - margin, H + 0.25 * (H - zb) + margin)
     motions = {}
     if case.wavemaker is not None:
-        from .geometry import PADDLE_GROUP, bed_z, paddle_x
-        from .wavemakers import make_wavemaker
-        xp = paddle_x(case)
-        zb0 = float(bed_z(case, xp))
-        lv = geo.represented_level
-        wm = make_wavemaker(case.wavemaker, lv - zb0, lv, dx, xp, zb0, ph.gravity)
-        wm.face0 = xp
-        motions[PADDLE_GROUP] = wm
+        from .geometry import PADDLE_GROUP
+        from .wavemakers import make_wavemaker, paddle_site
+        site = paddle_site(case, level=geo.represented_level)
+        motions[PADDLE_GROUP] = make_wavemaker(case.wavemaker, site)
     model = Model(p, ph, dx, depth, dom, motions=motions, time_params=case.time)
     if case.damping:
         from .absorption import Damping

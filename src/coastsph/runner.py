@@ -18,7 +18,8 @@ from .schedules import IterationInterval, SpecifiedTimes, TimeInterval
 from .errors import BlowUpError
 from .particles import FLUID
 from .simulation import Simulation
-from .writers import ImageWriter, VTKWriter, scatter_particles
+from .plotting import scatter_particles
+from .writers import ImageWriter, VTKWriter
 
 
 @dataclass
@@ -99,7 +100,7 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
         extra = json.loads(str(restored[1]["json"]))
         for gid, st in extra.get("motions", {}).items():
             mo = model.motions.get(int(gid))
-            if mo is not None and hasattr(mo, "set_state"):
+            if mo is not None:
                 mo.set_state(st)
     dt = case.time.dt if case.time.dt_mode == "fixed" else None
     sim = Simulation(model, stop_time=case.end_time, dt=dt, progress=progress,
@@ -152,8 +153,7 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
         st = {"schedules": {k: v[0].get_state() for k, v in named.items()},
               "probes": recorder.get_state(),
               "vtk_entries": vtk_writer.entries if vtk_writer is not None else [],
-              "motions": {str(g): m.get_state() for g, m in model.motions.items()
-                          if hasattr(m, "get_state")},
+              "motions": {str(g): s for g, m in model.motions.items() if (s := m.get_state())},
               "case": json.loads(case.model_dump_json()), "coastsph_version": __version__}
         return st
 
@@ -274,13 +274,13 @@ def comparison_figure(results: dict, path: Path, vmax: float | None = None) -> P
     fig, axes = plt.subplots(len(times), len(labels), figsize=(5.5 * len(labels), 2.9 * len(times)),
                              squeeze=False, dpi=100)
     if vmax is None:
-        allp = np.concatenate([r.snapshots[t][2][r.snapshots[t][3] == 0]
+        allp = np.concatenate([r.snapshots[t][2][r.snapshots[t][3] == FLUID]
                                for r in results.values() for t in times])
         vmax = float(np.percentile(allp, 99))
     # one frame for every panel: the walls' extent (the tank), so panels compare directly
     x0, z0, _, k0 = next(iter(results.values())).snapshots[times[0]]
-    xlim = (x0[k0 != 0].min(), x0[k0 != 0].max())
-    zlim = (z0[k0 != 0].min(), z0[k0 != 0].max())
+    xlim = (x0[k0 != FLUID].min(), x0[k0 != FLUID].max())
+    zlim = (z0[k0 != FLUID].min(), z0[k0 != FLUID].max())
     for j, lab in enumerate(labels):
         for i, t in enumerate(times):
             x, z, p, k = results[lab].snapshots[t]

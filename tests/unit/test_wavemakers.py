@@ -1,5 +1,6 @@
 """Paddle motions and wave-maker configuration (issue 4)."""
 
+import json
 import math
 
 import numpy as np
@@ -7,7 +8,11 @@ import pytest
 
 from coastsph.casefile import validate_case
 from coastsph.errors import ConfigError
-from coastsph.wavemakers import FilePaddle, RegularPaddle, SolitaryPiston, ramp
+from coastsph.wavemakers.bichromatic import BichromaticConfig, BichromaticPaddle
+from coastsph.wavemakers import (REGISTRY, ActiveAbsorption, FileConfig, FilePaddle, PaddleSite,
+                                 RegularConfig, RegularPaddle, SolitaryConfig, SolitaryPiston,
+                                 WaveMaker, WaveMakerConfig, make_wavemaker, paddle_amplitude,
+                                 paddle_x, ramp)
 from coastsph.waves import piston_transfer, wavenumber
 
 
@@ -53,8 +58,7 @@ def test_second_order_adds_a_double_frequency_stroke():
 
 
 def test_flap_rotates_about_its_hinge():
-    p = RegularPaddle(0.04, 1.2, 0.3, ramp_periods=0, kind="flap")
-    p.x_hinge, p.z_hinge, p.arm = 0.1, 0.0, 0.3
+    p = RegularPaddle(0.04, 1.2, 0.3, ramp_periods=0, kind="flap", x_face=0.1, z_hinge=0.0, arm=0.3)
     zref = np.array([0.0, 0.15, 0.3])
     xref = np.full(3, 0.1)
     t = 0.3 * 1.2 / 4 * 4 / 1.2 * 0.3
@@ -114,19 +118,183 @@ def test_paddle_particles_replace_the_left_wall():
     assert mv.sum() > 3 * 20 and np.all(p.group[mv] == PADDLE_GROUP)
     xp = p.x[mv].max() + 0.5 * 0.02
     assert p.x[p.kind == FLUID].min() == pytest.approx(xp + 0.01)
-    assert xp >= b.model.motions[PADDLE_GROUP].amplitude          # room to move back
+    wm = b.model.motions[PADDLE_GROUP]
+    assert wm.x_face == pytest.approx(xp)                           # rest position given to it
+    assert xp >= wm.max_backward_excursion == wm.max_excursion > 0  # room to move back
     assert not np.any((p.kind == 1) & (p.x < 0) & (p.z > 0))     # no left wall
 
 
 def test_active_absorption_pushes_back_against_a_surplus():
     from types import SimpleNamespace
     from coastsph.particles import Particles
-    from coastsph.wavemakers import ActiveAbsorption
-    target = RegularPaddle(0.04, 1.2, 0.3, ramp_periods=0)
+    target = RegularPaddle(0.04, 1.2, 0.3, ramp_periods=0, x_face=0.1)
     a = ActiveAbsorption(target, depth=0.3, level=0.3, spacing=0.02)
-    p = Particles.new(np.array([0.11, 0.13]), np.array([0.34, 0.2]), 0)   # water 0.05 m high
+    face = 0.1 + target.displacement(0.3)                                # the face at t = 0.3 s
+    p = Particles.new(face + np.array([0.01, 0.07]), np.array([0.34, 0.2]), 0)  # water 0.05 m high
     model = SimpleNamespace(particles=p, time=0.3)                       # target eta(0.3) = 0
-    a.after_step(model, 1e-3, face_x=0.1)
+    a.after_step(model, 1e-3)
     eta = 0.34 + 0.01 - 0.3
     assert a.uc == pytest.approx(-math.sqrt(9.81 / 0.3) * (eta - target.target_elevation(0.3)))
     assert a.uc < 0 and a.motion(0.3)[1] == pytest.approx(target.motion(0.3)[1] + a.uc)
+
+
+# --- the wave-maker API: base class, registry, placement ------------------------------------------
+
+class _Creep(WaveMaker):
+    """The smallest wave maker: X = 0.01 t (m), nothing but the two abstract members."""
+
+    def motion(self, t):
+        return 0.01 * t, 0.01
+
+    @property
+    def max_excursion(self):
+        return 0.02
+
+
+def test_the_base_class_defaults_and_its_abstract_members():
+    with pytest.raises(TypeError):
+        WaveMaker()                                            # motion, max_excursion abstract
+    m = _Creep()
+    assert (m.kind, m.x_face, m.z_hinge, m.arm) == ("piston", 0.0, 0.0, None)
+    assert m.displacement(2.0) == pytest.approx(0.02) and m.face_x(2.0) == pytest.approx(0.02)
+    assert m.max_backward_excursion == m.max_excursion        # symmetric unless told otherwise
+    assert m.get_state() == {} and m.set_state({}) is None and m.after_step(None, 1e-3) is None
+    with pytest.raises(NotImplementedError):
+        m.target_elevation(0.0)
+    with pytest.raises(NotImplementedError):
+        _Creep.from_config(RegularConfig(height=0.03, period=1.2), PaddleSite(0.3, 0.3, 0.02))
+    x, z, u, w = m.state(1.0, np.array([0.0, -0.02]), np.array([0.1, 0.2]))
+    assert np.allclose(x, [0.01, -0.01]) and np.allclose(z, [0.1, 0.2]) and np.allclose(u, 0.01)
+    assert np.all(w == 0)
+
+
+def test_translation_is_a_motion_with_no_op_hooks():
+    from coastsph.motion import Motion, constant_velocity
+    t = constant_velocity(0.1)
+    assert isinstance(t, Motion) and isinstance(_Creep(), Motion)
+    assert t.get_state() == {} and t.after_step(None, 1e-3) is None
+
+
+def test_the_rest_position_comes_with_the_constructor():
+    p = RegularPaddle(0.04, 1.2, 0.3, x_face=0.5, z_hinge=-0.1, arm=0.45)
+    assert (p.x_face, p.z_hinge, p.arm) == (0.5, -0.1, 0.45)
+    assert RegularPaddle(0.04, 1.2, 0.3).arm == 0.3            # default arm: the depth
+    assert p.face_x(0.7) == pytest.approx(0.5 + p.motion(0.7)[0])
+    site = PaddleSite(depth=0.3, level=0.25, spacing=0.02, x_face=0.12, z_bed=-0.05)
+    assert site.rest("flap") == {"kind": "flap", "x_face": 0.12, "z_hinge": -0.05, "arm": 0.3}
+    m = make_wavemaker(RegularConfig(type="flap", height=0.03, period=1.2), site)
+    assert (m.kind, m.x_face, m.z_hinge, m.arm) == ("flap", 0.12, -0.05, 0.3)
+
+
+def test_the_registry_builds_each_maker_from_its_config(tmp_path):
+    f = tmp_path / "paddle.txt"
+    f.write_text("# t X\n0 0\n1 0.02\n2 0\n")
+    site = PaddleSite(depth=0.3, level=0.3, spacing=0.02, x_face=0.1)
+    cfgs = {"solitary": SolitaryConfig(height=0.05),
+            "regular": RegularConfig(height=0.03, period=1.2, order=2),
+            "file": FileConfig(file=str(f), start_time=0.5),
+            "bichromatic": BichromaticConfig(heights=(0.03, 0.02), periods=(1.1, 1.3))}
+    assert set(REGISTRY) == set(cfgs)
+    for name, cfg in cfgs.items():
+        assert cfg.wave == name and isinstance(cfg, WaveMakerConfig)
+        m = make_wavemaker(cfg, site)
+        assert type(m) is REGISTRY[name] and REGISTRY[name].config is type(cfg)
+        assert m.x_face == 0.1 and m.motion(0.0) == (0.0, 0.0)
+    s = make_wavemaker(cfgs["solitary"], site)
+    assert s.height == 0.05 and s.depth == 0.3
+    r = make_wavemaker(cfgs["regular"], site)
+    assert (r.height, r.period, r.order) == (0.03, 1.2, 2) and r.a2 != 0
+    fp = make_wavemaker(cfgs["file"], site)
+    assert np.allclose(fp.times, [0.5, 1.5, 2.5]) and fp.max_excursion == pytest.approx(0.02)
+
+
+def test_a_wavemaker_table_selects_its_config_by_wave_and_defaults_to_regular():
+    c = validate_case({**BASE, "wavemaker": {"height": 0.03, "period": 1.2}})
+    assert type(c.wavemaker) is RegularConfig and c.wavemaker.wave == "regular"
+    c = validate_case({**BASE, "wavemaker": {"wave": "solitary", "height": 0.05}})
+    assert type(c.wavemaker) is SolitaryConfig
+    again = validate_case(json.loads(c.model_dump_json()))     # a checkpoint's stored case
+    assert again.wavemaker == c.wavemaker
+    for wm, msg in [({"wave": "wedge"}, "wavemaker: wave = 'wedge': Input should be 'solitary', "
+                     "'regular', 'file' or 'bichromatic'"),
+                    ({"height": 0.05}, "wavemaker: period: a regular wave needs a period"),
+                    ({"wave": "solitary"}, "wavemaker: height: a solitary wave needs a height"),
+                    ({"wave": "solitary", "height": 0.05, "period": 1.0}, "wavemaker.period: unknown key"),
+                    ({"wave": "regular", "height": 0.03, "period": 1.2, "order": 2, "type": "flap"},
+                     "order = 2: only for a piston")]:
+        with pytest.raises(ConfigError, match=msg):
+            validate_case({**BASE, "wavemaker": wm})
+
+
+def test_paddle_x_follows_the_makers_backward_excursion():
+    sol = validate_case({**BASE, "wavemaker": {"wave": "solitary", "height": 0.05}})
+    s = make_wavemaker(sol.wavemaker, PaddleSite(0.2, 0.2, 0.02))
+    assert s.max_backward_excursion == 0.0 and s.max_excursion == pytest.approx(s.stroke)
+    assert paddle_x(sol) == 0.0                                # only moves forward: no room behind
+    assert paddle_amplitude(sol) == pytest.approx(s.stroke)
+    reg = validate_case({**BASE, "wavemaker": {"wave": "regular", "height": 0.03, "period": 1.2}})
+    r = make_wavemaker(reg.wavemaker, PaddleSite(0.2, 0.2, 0.02))
+    assert r.max_backward_excursion == r.max_excursion == pytest.approx(0.5 * r.stroke)
+    layers = reg.physics.boundary_layers
+    assert paddle_x(reg) == pytest.approx(math.ceil((r.max_excursion + layers * 0.02) / 0.02) * 0.02)
+    assert paddle_x(reg.model_copy(update={"wavemaker": reg.wavemaker.model_copy(update={"x": 0.4})})) == 0.4
+
+
+def test_active_absorption_wraps_its_target_explicitly():
+    site = PaddleSite(depth=0.3, level=0.3, spacing=0.02, x_face=0.16, z_bed=0.0)
+    cfg = RegularConfig(height=0.03, period=1.2, active_absorption=True)
+    a = make_wavemaker(cfg, site)
+    assert isinstance(a, ActiveAbsorption) and type(a.target) is RegularPaddle
+    t = a.target
+    assert (a.kind, a.x_face, a.z_hinge, a.arm) == ("piston", t.x_face, t.z_hinge, t.arm) == \
+        ("piston", 0.16, 0.0, 0.3)
+    assert a.max_excursion == t.max_excursion and a.max_backward_excursion == t.max_backward_excursion
+    assert a.target_elevation(0.9) == t.target_elevation(0.9)
+    a.xc, a.uc = 0.003, -0.01
+    assert a.motion(0.9) == (pytest.approx(t.motion(0.9)[0] + 0.003), pytest.approx(t.motion(0.9)[1] - 0.01))
+    st = a.get_state()
+    assert st == {"xc": 0.003, "uc": -0.01}                    # the checkpoint format
+    b = make_wavemaker(cfg, site)
+    b.set_state(st)
+    assert (b.xc, b.uc) == (0.003, -0.01)
+    with pytest.raises(ValueError, match="only for a piston"):
+        ActiveAbsorption(RegularPaddle(0.03, 1.2, 0.3, kind="flap"), 0.3, 0.3, 0.02)
+    with pytest.raises(TypeError):
+        ActiveAbsorption(t, 0.3, 0.3, 0.02, x_face=1.0)        # the rest position is the target's
+
+
+def test_bichromatic_is_the_sum_of_two_first_order_paddles_with_one_ramp():
+    """Each component has its own Biesel stroke; the motion, its velocity and the target
+    elevation are the sums of two regular first-order paddles ramped over the longer period."""
+    H, T, h = (0.03, 0.02), (1.1, 1.3), 0.3
+    b = BichromaticPaddle(H, T, h, ramp_periods=2.0)
+    parts = [RegularPaddle(Hi, Ti, h, ramp_periods=2.0 * max(T) / Ti) for Hi, Ti in zip(H, T)]
+    for t in (0.0, 0.4, 1.7, 2.6, 5.3, 11.0):
+        X, U = b.motion(t)
+        assert X == pytest.approx(sum(p.motion(t)[0] for p in parts), abs=1e-15)
+        assert U == pytest.approx(sum(p.motion(t)[1] for p in parts), abs=1e-14)
+        assert b.target_elevation(t) == pytest.approx(sum(p.target_elevation(t) for p in parts),
+                                                      abs=1e-15)
+    assert b.max_excursion == pytest.approx(sum(0.5 * p.stroke for p in parts))
+    # after the ramp the envelope beats with the group period T1 T2 / (T2 - T1) = 7.15 s
+    # between (H1 + H2)/2 and |H1 - H2|/2 (sampled here over windows of about one period)
+    ts = np.arange(2.6, 2.6 + 7.15, 0.002)
+    eta = np.abs([b.target_elevation(t) for t in ts])
+    w = int(1.2 / 0.002)
+    env = np.array([eta[i:i + w].max() for i in range(0, eta.size - w, w // 4)])
+    assert env.max() == pytest.approx(0.5 * (H[0] + H[1]), rel=0.05)
+    assert env.min() < 0.4 * env.max()                    # the group's node
+
+
+def test_bichromatic_case_keys_and_limits():
+    c = validate_case({**BASE, "wavemaker": {"wave": "bichromatic", "heights": [0.03, 0.02],
+                                             "periods": [1.1, 1.3], "active_absorption": True}})
+    assert type(c.wavemaker) is BichromaticConfig and c.wavemaker.heights == (0.03, 0.02)
+    for wm, msg in [({"heights": [0.03, 0.02]}, r"wavemaker.periods: Field required"),
+                    ({"heights": [0.03], "periods": [1.1, 1.3]}, "wavemaker.heights"),
+                    ({"heights": [0.2, 0.15], "periods": [1.1, 1.3]},
+                     r"H1 \+ H2 is not smaller than the water depth"),
+                    ({"heights": [0.1, 0.01], "periods": [0.5, 1.3]}, "steeper than the Miche"),
+                    ({"heights": [0.03, -0.01], "periods": [1.1, 1.3]}, "both must be positive")]:
+        with pytest.raises(ConfigError, match=msg):
+            validate_case({**BASE, "wavemaker": {"wave": "bichromatic", **wm}})
