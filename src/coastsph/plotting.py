@@ -1,9 +1,14 @@
-"""Figures: the set-up before a run (``coastsph plot-geometry``) and a finished run
-(``coastsph plot``: probe time series against measurements, snapshots, an animation)."""
+"""Figures: the set-up before a run (``coastsph plot-geometry``), a finished run (``coastsph
+plot``: probe time series against measurements, snapshots, an animation), and the particle
+drawing helpers that the image writer, the runner and the validation report share
+(:func:`marker_size`, :func:`particle_field`, :func:`scatter_particles`, :func:`plot_particles`,
+:func:`save_particle_image`) and the VTK readers (:func:`vtk_frames`, :func:`read_frame`).
+matplotlib is imported only when something is drawn."""
 
 from __future__ import annotations
 
 import json
+import os
 import shutil
 from pathlib import Path
 
@@ -23,10 +28,90 @@ def _figsize(xr: float, zr: float, w: float = 11.0):
     return w, min(max(2.6, w * zr / max(xr, 1e-9) + 1.3), 8.5)
 
 
+def marker_size(ax, spacing: float, xrange: float, zrange: float) -> float:
+    """Scatter marker area (pt^2) so that a particle covers about one spacing on the axes."""
+    fig = ax.figure
+    bbox = ax.get_position()
+    w_pt = bbox.width * fig.get_figwidth() * 72.0
+    h_pt = bbox.height * fig.get_figheight() * 72.0
+    scale = min(w_pt / max(xrange, 1e-9), h_pt / max(zrange, 1e-9))
+    return max(0.05, (0.9 * spacing * scale) ** 2)
+
+
+FIELD_LABELS = {"pressure": "pressure (Pa)", "speed": "speed (m/s)", "u": "u (m/s)",
+                "w": "w (m/s)", "density": "density (kg/m^3)"}
+
+
+def particle_field(model, name: str) -> np.ndarray:
+    """A per-particle field by name: pressure (Pa), speed, u, w (m/s), density (kg/m^3)."""
+    p = model.particles
+    return {"pressure": model.pressure, "speed": lambda: np.hypot(p.u, p.w), "u": lambda: p.u,
+            "w": lambda: p.w, "density": lambda: p.rho}[name]()
+
+
+def scatter_particles(ax, x, z, values, kind, spacing: float, vmax: float, xrange: float,
+                      zrange: float, vmin: float = 0.0, cmap: str = "jet"):
+    """Walls in grey, fluid coloured by ``values`` on [vmin, vmax]; markers sized so that a
+    particle covers about one spacing of an axes spanning xrange x zrange.  Returns the mappable."""
+    fl = kind == FLUID
+    size = marker_size(ax, spacing, xrange, zrange)
+    ax.scatter(x[~fl], z[~fl], s=size, c="0.55", marker="s", linewidths=0)
+    return ax.scatter(x[fl], z[fl], s=size, c=values[fl], cmap=cmap, vmin=vmin, vmax=vmax,
+                      linewidths=0)
+
+
+def _limits(values, fl, field: str, vmax):
+    if vmax is not None:
+        return (0.0 if field in ("pressure", "speed") else -vmax), vmax
+    v = values[fl] if fl.any() else np.zeros(1)
+    if field == "density":
+        return float(np.percentile(v, 1)), float(np.percentile(v, 99)) + 1e-9
+    if field in ("u", "w"):
+        a = max(float(np.percentile(np.abs(v), 99)), 1e-6)
+        return -a, a
+    return 0.0, max(float(np.percentile(v, 99)), 1e-6)
+
+
+def plot_particles(ax, model, vmax: float | None = None, title: str | None = None,
+                   field: str = "pressure"):
+    """Scatter of the model's particles coloured by ``field``; walls in grey."""
+    p = model.particles
+    fl = p.kind == FLUID
+    vals = particle_field(model, field)
+    lo, hi = _limits(vals, fl, field, vmax)
+    cmap = "RdBu_r" if field in ("u", "w") else "jet"
+    sc = scatter_particles(ax, p.x, p.z, vals, p.kind, model.spacing, hi, float(np.ptp(p.x)),
+                           float(np.ptp(p.z)), vmin=lo, cmap=cmap)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("z (m)")
+    ax.set_title(title if title is not None else f"t = {model.time:.3f} s")
+    return sc
+
+
+def save_particle_image(model, path: Path, field: str = "pressure", vmax: float | None = None,
+                        width: float = 10.0, dpi: int = 110) -> Path:
+    """A PNG of the model's particles coloured by ``field`` with a colour bar (what
+    :class:`~coastsph.writers.ImageWriter` writes), written to a temporary name and renamed."""
+    plt = _plt()
+    xr = float(np.ptp(model.particles.x)) or 1.0
+    zr = float(np.ptp(model.particles.z)) or 1.0
+    hgt = min(max(2.5, width * zr / xr + 1.2), 8.0)
+    fig, ax = plt.subplots(figsize=(width, hgt), dpi=dpi)
+    sc = plot_particles(ax, model, vmax, field=field)
+    fig.colorbar(sc, ax=ax, label=FIELD_LABELS[field], shrink=0.8)
+    fig.tight_layout()
+    path = Path(path)
+    tmp = path.with_suffix(".tmp.png")
+    fig.savefig(tmp)
+    plt.close(fig)
+    os.replace(tmp, path)
+    return path
+
+
 def plot_geometry(built, path: Path, zoom: tuple | None = None) -> Path:
     """Particles by kind (fluid blue, fixed boundary grey, structures in colour, moving red),
     structure outlines, still-water level, and probes, to a PNG."""
-    from .writers import marker_size
     plt = _plt()
     case = built.case
     p = built.model.particles
@@ -64,12 +149,13 @@ def plot_geometry(built, path: Path, zoom: tuple | None = None) -> Path:
         ax.axhline(case.water.level, color="tab:cyan", lw=0.6, ls="--", label="still-water level")
     zt = case.flume.height
     for pr in case.probes:
-        if hasattr(pr, "z"):
-            ax.plot(pr.x, pr.z, "k^", ms=5)
-            ax.annotate(pr.name, (pr.x, pr.z), fontsize=6, xytext=(2, 3), textcoords="offset points")
-        elif hasattr(pr, "x"):
-            ax.axvline(pr.x, color="k" if pr.type != "overtopping" else "tab:orange", lw=0.5, ls=":")
-            ax.annotate(pr.name, (pr.x, zt), fontsize=6, rotation=90, va="top", ha="right")
+        px, pz = pr.position()      # (x, z), None where the probe has no such coordinate
+        if px is not None and pz is not None:
+            ax.plot(px, pz, "^", color=pr.marker_colour, ms=5)
+            ax.annotate(pr.name, (px, pz), fontsize=6, xytext=(2, 3), textcoords="offset points")
+        elif px is not None:
+            ax.axvline(px, color=pr.marker_colour, lw=0.5, ls=":")
+            ax.annotate(pr.name, (px, zt), fontsize=6, rotation=90, va="top", ha="right")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("z (m)")
     ax.set_title(f"{case.name}: {built.model.n} particles, spacing {case.spacing} m", fontsize=10)
@@ -132,7 +218,7 @@ def plot_run(run_dir: Path, animate: bool = True, out: Path | None = None) -> li
                 fig.savefig(path)
                 plt.close(fig)
                 written.append(path)
-    frames = _vtk_frames(run_dir)
+    frames = vtk_frames(run_dir)
     if frames:
         pick = [frames[i] for i in sorted(set(np.linspace(0, len(frames) - 1, min(6, len(frames)))
                                                .round().astype(int)))]
@@ -142,7 +228,9 @@ def plot_run(run_dir: Path, animate: bool = True, out: Path | None = None) -> li
     return written
 
 
-def _vtk_frames(run_dir: Path) -> list[tuple[float, Path]]:
+def vtk_frames(run_dir: Path) -> list[tuple[float, Path]]:
+    """The (time, .vtu path) of every snapshot listed in ``run_dir/vtk/particles.pvd``, in order;
+    empty when the run wrote none."""
     import xml.etree.ElementTree as ET
     pvd = run_dir / "vtk" / "particles.pvd"
     if not pvd.is_file():
@@ -151,7 +239,9 @@ def _vtk_frames(run_dir: Path) -> list[tuple[float, Path]]:
     return [(float(d.get("timestep")), pvd.parent / d.get("file")) for d in root.iter("DataSet")]
 
 
-def _read_frame(path: Path):
+def read_frame(path: Path):
+    """One VTK snapshot: x and z (m) and a dict of the per-particle scalars (pressure, density,
+    kind, group) by name."""
     import meshio
     m = meshio.read(path)
     d = {k: np.asarray(v).reshape(len(m.points), -1)[:, 0] for k, v in m.point_data.items()
@@ -160,7 +250,6 @@ def _read_frame(path: Path):
 
 
 def _draw(ax, x, z, d, spacing, vmax, xlim, zlim):
-    from .writers import scatter_particles
     ax.set_xlim(*xlim)
     ax.set_ylim(*zlim)
     ax.set_aspect("equal")
@@ -169,7 +258,7 @@ def _draw(ax, x, z, d, spacing, vmax, xlim, zlim):
 
 
 def _frame_limits(frames):
-    x, z, d = _read_frame(frames[0][1])
+    x, z, d = read_frame(frames[0][1])
     w = d["kind"] != FLUID
     src = w if w.any() else slice(None)
     pad = 0.02 * max(np.ptp(x), 1e-9)
@@ -184,7 +273,7 @@ def _snapshot_grid(frames, case, path):
     fig, axes = plt.subplots(len(frames), 1, figsize=(w, hgt * len(frames) * 0.8), squeeze=False,
                              dpi=100)
     for ax, (t, f) in zip(axes[:, 0], frames):
-        x, z, d = _read_frame(f)
+        x, z, d = read_frame(f)
         sc = _draw(ax, x, z, d, case["spacing"], vmax, xlim, zlim)
         ax.set_title(f"t = {t:.3f} s", fontsize=9)
         ax.tick_params(labelsize=7)
@@ -203,7 +292,7 @@ def _animation(frames, case, out: Path) -> Path:
     def draw(i):
         ax.clear()
         t, f = frames[i]
-        x, z, d = _read_frame(f)
+        x, z, d = read_frame(f)
         _draw(ax, x, z, d, case["spacing"], vmax, xlim, zlim)
         ax.set_title(f"{case['name']}  t = {t:.3f} s", fontsize=9)
         return []

@@ -69,13 +69,13 @@ class IterationInterval:
 
 @dataclass
 class SpecifiedTimes:
-    """At each of the given simulated times (s)."""
+    """At each of the given simulated times (s), in any order; a time given twice is one output."""
 
     times: list[float]
     _done: set = field(default_factory=set, repr=False)
 
     def __post_init__(self):
-        self.times = sorted(float(t) for t in self.times)
+        self.times = sorted({float(t) for t in self.times})
 
     def due(self, model) -> bool:
         for i, t in enumerate(self.times):

@@ -19,15 +19,15 @@ from coastsph.schedules import IterationInterval, SpecifiedTimes, TimeInterval
 
 
 def test_api_few_lines():
-    model = build(load_case("dambreak", ["spacing=0.05", "end_time=0.05"])).model
+    model = build(load_case("dambreak", ["spacing=0.05", "end_time=0.05"])).model   # as the README
     sim = Simulation(model, stop_time=0.05)
     sim.run()
     assert abs(model.time - 0.05) < 1e-12 and model.iteration == len(sim.dt_history)
     assert "Simulation" in repr(sim) and "fluid" in repr(sim)
 
 
-def test_schedules_hit_output_times_exactly():
-    model = build(load_case("dambreak", ["spacing=0.05", "end_time=0.05"])).model
+def test_schedules_hit_output_times_exactly(dambreak_model):
+    model = dambreak_model(0.05, "end_time=0.05")
     sim = Simulation(model, stop_time=0.05)
     seen = []
     sim.add_callback(lambda s: seen.append(s.model.time), TimeInterval(0.0123), "t")
@@ -77,8 +77,8 @@ def test_sinusoidal_paddle_state():
     np.testing.assert_allclose(z, 1.0)
 
 
-def test_blow_up_is_detected_with_particle_and_step():
-    model = build(load_case("dambreak", ["spacing=0.05", "end_time=0.05"])).model
+def test_blow_up_is_detected_with_particle_and_step(dambreak_model):
+    model = dambreak_model(0.05, "end_time=0.05")
     sim = Simulation(model, stop_time=0.05, check_every=1)
     sim.run()
     fl = np.nonzero(model.particles.kind == FLUID)[0]
@@ -114,14 +114,13 @@ def test_same_result_for_one_and_two_threads(tmp_path, lagged):
     assert np.array_equal(res[0], res[1])
 
 
-def test_lazy_cell_sort_matches_sorting_every_step():
+def test_lazy_cell_sort_matches_sorting_every_step(dambreak_model):
     """The model re-sorts its cells only when a particle drifted SKIN h / 2: a dam break run that
     way ends where a run sorting before every force evaluation ends (the same particles, matched
     by their initial positions, to 1e-12 m), with far fewer sorts (12 against 600)."""
-    case = load_case("dambreak", ["spacing=0.05"])
     runs = []
     for lazy in (True, False):
-        model = build(case).model
+        model = dambreak_model(0.05)
         if not lazy:
             model._stale = lambda s: True
         p0 = model.particles

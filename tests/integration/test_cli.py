@@ -1,4 +1,4 @@
-"""The command line end to end (issues 2 and 3)."""
+"""The command line end to end."""
 
 import json
 import subprocess

@@ -1,15 +1,15 @@
-"""Fluid that legitimately leaves the domain is removed and counted, not a crash (issue 2/7)."""
+"""Fluid that legitimately leaves the domain is removed and counted, not a crash."""
 
 import numpy as np
 import pytest
 
-from coastsph import Simulation, build, load_case
+from coastsph import Simulation, load_case
 from coastsph.errors import BlowUpError
 from coastsph.particles import FLUID
 
 
-def test_escaping_fluid_is_removed_and_counted():
-    m = build(load_case("dambreak", ["spacing=0.05", "end_time=0.01"])).model
+def test_escaping_fluid_is_removed_and_counted(dambreak_model):
+    m = dambreak_model(0.05, "end_time=0.01")
     sim = Simulation(m, stop_time=0.01)
     n_fluid = m.particles.count(FLUID)
     i = int(np.nonzero(m.particles.kind == FLUID)[0][-1])
@@ -19,8 +19,8 @@ def test_escaping_fluid_is_removed_and_counted():
     assert m.removed == 1 and m.particles.count(FLUID) == n_fluid - 1
 
 
-def test_unphysically_fast_escape_is_a_blow_up():
-    m = build(load_case("dambreak", ["spacing=0.05", "end_time=0.01"])).model
+def test_unphysically_fast_escape_is_a_blow_up(dambreak_model):
+    m = dambreak_model(0.05, "end_time=0.01")
     sim = Simulation(m, stop_time=0.01)
     i = int(np.nonzero(m.particles.kind == FLUID)[0][-1])
     m.particles.x[i] = m.domain.xmax + 0.1
@@ -29,22 +29,29 @@ def test_unphysically_fast_escape_is_a_blow_up():
         sim.run()
 
 
-def _with_one_expanded_particle(extra=()):
-    case = load_case("dambreak", ["spacing=0.05", "end_time=0.01", *extra])
-    m = build(case).model
+@pytest.fixture
+def expanded(dambreak_built):
+    """Factory: a dam break (case, model, i) whose fluid particle i has expanded to 0.45 rho0."""
+    def make(*extra):
+        built = dambreak_built(0.05, "end_time=0.01", *extra)
+        return _expand_one(built.case, built.model)
+    return make
+
+
+def _expand_one(case, m):
     i = int(np.nonzero(m.particles.kind == FLUID)[0][-1])
     m.particles.rho[i] = 0.45 * m.physics.rho0     # a void opening in the flow
     return case, m, i
 
 
-def test_density_outside_the_band_stops_the_run_by_default():
-    case, m, i = _with_one_expanded_particle()
+def test_density_outside_the_band_stops_the_run_by_default(expanded):
+    case, m, i = expanded()
     with pytest.raises(BlowUpError, match="density outside the allowed band"):
         Simulation(m, stop_time=0.01).run()
 
 
-def test_density_removal_removes_counts_and_logs_the_particle():
-    case, m, i = _with_one_expanded_particle()
+def test_density_removal_removes_counts_and_logs_the_particle(expanded):
+    case, m, i = expanded()
     n_fluid = m.particles.count(FLUID)
     x_i = float(m.particles.x[i])
     sim = Simulation(m, stop_time=0.01, remove_density=(700.0, 1300.0), remove_density_limit=5)
@@ -55,8 +62,8 @@ def test_density_removal_removes_counts_and_logs_the_particle():
     assert np.all((m.particles.rho[m.particles.kind == FLUID] > 700.0))
 
 
-def test_more_removals_than_the_limit_are_a_blow_up():
-    case, m, i = _with_one_expanded_particle()
+def test_more_removals_than_the_limit_are_a_blow_up(expanded):
+    case, m, i = expanded()
     m.particles.rho[i - 1] = 1400.0
     sim = Simulation(m, stop_time=0.01, remove_density=(700.0, 1300.0), remove_density_limit=1)
     with pytest.raises(BlowUpError, match="2 fluid particles left the density range 700-1300"):
@@ -64,13 +71,11 @@ def test_more_removals_than_the_limit_are_a_blow_up():
     assert m.removed == 0      # nothing half-done: the state is as it was
 
 
-def test_case_key_turns_removal_on_in_a_run_and_it_is_logged(tmp_path):
+def test_case_key_turns_removal_on_in_a_run_and_it_is_logged(tmp_path, dambreak_built):
     import json
     from coastsph.runner import run_case
-    case, m, i = _with_one_expanded_particle(["time.remove_density_outside=[700.0, 1300.0]"])
-    built = build(case)
-    p = built.model.particles
-    p.rho[int(np.nonzero(p.kind == FLUID)[0][-1])] = 450.0
+    built = dambreak_built(0.05, "end_time=0.01", "time.remove_density_outside=[700.0, 1300.0]")
+    case, m, i = _expand_one(built.case, built.model)
     run_case(case, tmp_path / "run", built=built, vtk=False)
     summary = json.loads((tmp_path / "run" / "summary.json").read_text())
     assert summary["removed_for_density"] == 1 and summary["stop_reason"] == "stop_time"

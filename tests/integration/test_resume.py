@@ -1,11 +1,10 @@
-"""Checkpoints, kill-and-resume, fault handling (issue 7).
+"""Checkpoints, kill-and-resume, fault handling.
 
 Deterministic mode: coastsph's loops gather (no racy scatter-adds), so a run gives the same bits
 for any thread count; a checkpoint holds every array in its current order, the lagged SPS
 stress, the dt limits, schedule and probe states.  So a run killed at any moment and resumed
 from its newest checkpoint must end exactly where the uninterrupted run ends."""
 
-import os
 import random
 import signal
 import subprocess

@@ -1,4 +1,4 @@
-"""Parameter sweeps on dask.distributed (issue 8)."""
+"""Parameter sweeps on dask.distributed."""
 
 import subprocess
 import sys

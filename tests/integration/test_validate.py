@@ -1,4 +1,4 @@
-"""coastsph validate (issue 6): a report from a run and the measurements named in the case."""
+"""coastsph validate: a report from a run and the measurements named in the case."""
 
 import subprocess
 import sys

@@ -1,4 +1,4 @@
-"""Dam-break surge front against laboratory data (issue 2).
+"""Dam-break surge front against laboratory data.
 
 Tolerance and why: the experimental fronts (Koshizuka & Oka 1996; Martin & Moyce 1952) start
 late because the gate takes a finite time to lift, while the simulation releases the column
@@ -8,7 +8,7 @@ time (see e.g. the DualSPHysics and PySPH dam-break comparisons).  We therefore 
 (2) after fitting a single release delay (0 <= delay <= 0.1 s) the RMS error is below 0.06 L,
 i.e. the front *shape in time* (acceleration and speed) matches the data;
 (3) MLS on and off give fronts within 0.05 L of each other.
-The measured values are printed (run with -s) and reported in the issue's closing note.
+The measured values are printed (run with -s) and reported in docs/validation.md.
 """
 
 from pathlib import Path

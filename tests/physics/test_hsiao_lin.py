@@ -1,4 +1,4 @@
-"""Hsiao & Lin (2010) case 1 at the built-in coarse resolution (issue 6; ``slow``: about 4 min on
+"""Hsiao & Lin (2010) case 1 at the built-in coarse resolution (``slow``: about 4 min on
 2 cores, run with ``pytest -m slow``).
 
 The solitary wave is run to just after it has passed WG10 (x = 12.644 m, on the 1:20 slope

@@ -1,9 +1,9 @@
-"""Regular waves in a flat flume with a damping zone (issue 4): H = 0.04 m, T = 1.2 s, h = 0.3 m
+"""Regular waves in a flat flume with a damping zone: H = 0.04 m, T = 1.2 s, h = 0.3 m
 (L = 1.77 m), piston with the second-order correction, damping over the last 3.5 m; spacing
 0.02 m (two particles per wave height; about 3 minutes).
 
-Asserted, with what this resolution reaches (the issue asks for 10 % and Kr < 0.1; the numbers
-are printed with -s and reported in the closing note): the period is right within 2 %, the wave
+Asserted, with what this resolution reaches (the targets are 10 % and Kr < 0.1; the numbers
+are printed with -s and reported in docs/validation.md): the period is right within 2 %, the wave
 height one and two wavelengths from the paddle is within 30 % of the target (measured 82 % and
 74 %), and the reflection coefficient from three gauges (Mansard & Funke) is below 0.25
 (measured 0.16).  At two particles per wave height the paddle's stroke (0.031 m) is about the
@@ -13,7 +13,6 @@ is lost.
 
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from coastsph import load_case

@@ -1,8 +1,8 @@
-"""A solitary wave in a flat flume (issue 4): h0 = 0.2 m, H0 = 0.07 m, piston with the paper's
+"""A solitary wave in a flat flume: h0 = 0.2 m, H0 = 0.07 m, piston with the paper's
 Eq. 17-18, spacing 0.02 m (10 particles per depth, about 35 s).
 
-Asserted (the issue's targets, with what this resolution reaches; numbers printed with -s and
-reported in the closing note):
+Asserted (the targets, with what this resolution reaches; numbers printed with -s and
+reported in docs/validation.md):
 - the crest reaches 10 h0 from the paddle at the speed of Eq. 16 within 5 %;
 - its height there is within 25 % of H0 (target 10 %; measured 80 %);
 - at 20 h0 it keeps at least 80 % of its height at 10 h0 (target 90 %; measured 84 %); the
@@ -65,7 +65,7 @@ def test_profile_against_eq14(mls):
 def test_filter_is_what_damps_the_wave(mls):
     """Without the density filter the crest is higher at both gauges: the MLS filter (every 30
     steps) is what damps the wave (the kinetic energy falls by 20 % between 0.8 m and 4 m from
-    the paddle with it, and stays within 1 % without it; measured in the issue's note)."""
+    the paddle with it, and stays within 1 % without it; reported in docs/validation.md)."""
     r0, t0, e0 = _run('physics.density_filter="none"')
     h10, _ = _crest(t0, e0[:, 0])
     h20, _ = _crest(t0, e0[:, 1])

@@ -1,4 +1,4 @@
-"""Still water in a flume with a 1:10 slope and a trapezoidal sea wall (issue 3).
+"""Still water in a flume with a 1:10 slope and a trapezoidal sea wall.
 
 What is asserted, and why not more: the gauges must read the still-water level the particles
 represent within dx/2, the water behind the sea wall must stay dry, the overtopped volume must
@@ -7,7 +7,7 @@ still - 90 % of the particles slower than 2 % of sqrt(g h) after 2 s, the median
 The largest speed is only bounded at 10 % of sqrt(g h) (measured 6 %; about 5 % of the particles
 exceed 2 %): next to the 1:2 seaward face the dynamic boundary particles and the
 symmetric pressure gradient (Eq. 5) drive a persistent spurious current of 0.05-0.3 m/s in a thin
-layer along the face (measured and discussed in the issue's closing note; the same happens with
+layer along the face (measured and discussed in docs/model.md; the same happens with
 a staircase lattice wall, with density diffusion, and at dx = 0.01 m).  It is printed with -s.
 """
 

@@ -1,4 +1,4 @@
-"""Still water in a tank stays still and hydrostatic (issue 2)."""
+"""Still water in a tank stays still and hydrostatic."""
 
 import math
 

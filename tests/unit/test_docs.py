@@ -1,10 +1,64 @@
-"""The README's parameter table is the generated one (one source of truth: params.py)."""
+"""The documentation: docs/parameters.md is the generated table (one source of truth: params.py),
+every relative link in the README and docs/*.md points at a file that exists, and the user-facing
+docs carry no tracker references."""
 
+import re
+import runpy
 from pathlib import Path
+
+import pytest
 
 from coastsph.params import parameter_table
 
+ROOT = Path(__file__).parents[2]
+DOCS = ROOT / "docs"
+# written later, once the engine refactor lands; the README links to it already
+PENDING = {DOCS / "extending.md"}
 
-def test_readme_parameter_table_is_current():
-    readme = (Path(__file__).parents[2] / "README.md").read_text()
-    assert parameter_table() in readme, "regenerate the README table with 'coastsph params'"
+
+def _pages():
+    return [ROOT / "README.md", *sorted(DOCS.glob("*.md"))]
+
+
+def _anchors(text: str) -> set[str]:
+    """GitHub's heading anchors: lower case, punctuation dropped, spaces to hyphens."""
+    return {re.sub(r"[^\w\- ]", "", h.strip().lower()).replace(" ", "-")
+            for h in re.findall(r"^#+ (.+)$", text, flags=re.M)}
+
+
+def test_parameters_page_is_current():
+    text = (DOCS / "parameters.md").read_text()
+    assert parameter_table() in text, "regenerate it with 'python docs/make_parameters.py'"
+    render = runpy.run_path(str(DOCS / "make_parameters.py"))["render"]
+    assert text == render(), "regenerate it with 'python docs/make_parameters.py'"
+    assert "python docs/make_parameters.py" in text.split("| key |")[0]   # the note says how
+
+
+def test_readme_points_at_the_moved_sections():
+    readme = (ROOT / "README.md").read_text()
+    for page in ("parameters.md", "model.md", "validation.md", "performance.md", "extending.md"):
+        assert f"](docs/{page})" in readme, page
+    assert "| key | default | unit | meaning |" not in readme     # the table lives in docs/
+
+
+@pytest.mark.parametrize("page", _pages(), ids=lambda p: p.name)
+def test_relative_links_resolve(page):
+    text = page.read_text()
+    broken = []
+    for target in re.findall(r"\]\(([^)\s]+)\)", text):
+        if re.match(r"[a-z]+://", target):
+            continue
+        path, _, anchor = target.partition("#")
+        dest = (page.parent / path).resolve() if path else page.resolve()
+        if dest in PENDING:
+            continue
+        if not dest.exists() or (anchor and anchor not in _anchors(dest.read_text())):
+            broken.append(target)
+    assert not broken, f"{page.name}: {broken}"
+
+
+@pytest.mark.parametrize("page", _pages(), ids=lambda p: p.name)
+def test_no_tracker_references(page):
+    text = page.read_text()
+    hits = re.findall(r".{0,30}(?:\b[Ii]ssues?\b(?: \d+|'s)|#\d+\b).{0,30}", text)
+    assert not hits, hits

@@ -1,4 +1,4 @@
-"""Wave theory and analysis against known answers (issue 4)."""
+"""Wave theory and analysis against known answers."""
 
 import math
 
