@@ -17,8 +17,10 @@ from coastsph.probes import PROBE_TYPES, REGISTRY, ProbeConfig
 
 
 def test_every_probe_type_names_its_config_model_and_key():
-    assert list(REGISTRY) == ["surface", "inundation", "pressure", "velocity", "overtopping",
-                              "force", "front", "runup"]
+    # the registry's order is PROBE_TYPES' (a new type appends itself there, nowhere else)
+    assert list(REGISTRY) == [cls.key() for cls in PROBE_TYPES]
+    assert {"surface", "inundation", "pressure", "velocity", "overtopping", "force", "front",
+            "runup"} <= set(REGISTRY)
     for cls in PROBE_TYPES:
         assert issubclass(cls.config_model, ProbeConfig)
         assert REGISTRY[cls.key()] is cls
