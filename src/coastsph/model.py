@@ -2,7 +2,9 @@
 
 One step of the Monaghan (1989) predictor-corrector, in the form used by SPHysics:
 
-    sort particles by cell if one drifted too far, apply the density filter every N steps,
+    sort particles by cell if one drifted too far, apply the density filter every N steps
+    (or, with ``physics.filter_interval``, at the end of each step that crosses a multiple of
+    that many seconds),
     F^n      = forces(state^n)
     state*   = state^n + dt/2 F^n                     (predictor, t + dt/2)
     F*       = forces(state*)
@@ -261,9 +263,10 @@ class Model:
         if self._stale(p):
             self._sort(half)
         ph = self.physics
-        if ph.density_filter != "none" and ph.filter_every > 0 and self.iteration > 0 \
-                and self.iteration % ph.filter_every == 0:
+        if ph.density_filter != "none" and ph.filter_interval is None and ph.filter_every > 0 \
+                and self.iteration > 0 and self.iteration % ph.filter_every == 0:
             self.apply_density_filter()
+        t0 = self.time
         F = self.compute_forces(p)
         _advance(p.x, p.z, p.u, p.w, p.rho, F.vx, F.vz, F.ax, F.az, F.drho, p.kind, 0.5 * dt,
                  ph.rho0, half.x, half.z, half.u, half.w, half.rho)
@@ -286,6 +289,14 @@ class Model:
         nut_max = float(F.nut.max()) if ph.sps and self.n else 0.0
         dtv = self.h * self.h / (ph.nu0 + nut_max) if (ph.nu0 + nut_max) > 0 else math.inf
         self.dt_limits = (dtf, dtcv, dtv)
+        iv = ph.filter_interval
+        if ph.density_filter != "none" and iv is not None \
+                and math.floor(self.time / iv + 1e-9) > math.floor(t0 / iv + 1e-9):
+            # the step crossed a multiple of the filter interval (s): filter now, at the end of
+            # the step, where the step-count rule filters at the start of the next one
+            if self._stale(p):
+                self._sort(half)
+            self.apply_density_filter()
 
     def stable_dt(self) -> float:
         """Adaptive dt from the last step's forces: cfl * min(dt_f, dt_cv) and 0.125 h^2/nu."""

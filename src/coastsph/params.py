@@ -65,6 +65,10 @@ class PhysicsParams(StrictModel):
         "instability (particles clumping where the pressure is negative; 0.2 recommended); "
         "0 = off, the paper's model", ge=0, le=1)
     filter_every: int = _f(30, "steps", "apply the density filter every N steps (0 = never)", ge=0)
+    filter_interval: float | None = _f(
+        None, "s", "apply the density filter every this many seconds of simulated time instead "
+        "of every filter_every steps, so that a change of spacing or h_factor (which changes dt) "
+        "does not change how often it acts; unset: filter_every", gt=0)
     boundary_layers: int = _f(3, "-", "number of staggered dynamic-boundary particle layers", ge=2, le=6)
 
 

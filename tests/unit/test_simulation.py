@@ -131,3 +131,16 @@ def test_dam_break_hits_its_output_times_and_end_time(dambreak_model):
     assert len(sim.dt_history) == m.iteration and sum(sim.dt_history) == pytest.approx(0.04)
     dt_free = max(sim.dt_history)
     assert min(sim.dt_history) > 0.2 * dt_free      # no sliver steps
+
+
+def test_filter_interval_filters_once_per_interval_of_simulated_time(dambreak_model):
+    """physics.filter_interval (s): the density filter acts once each time the simulated time
+    crosses a multiple of the interval, whatever dt is, and instead of every filter_every steps."""
+    from coastsph.simulation import Simulation
+    for dt in (2.0e-4, 3.1e-4):
+        m = dambreak_model(0.1, "physics.filter_interval=0.0025", settle=False)
+        Simulation(m, stop_time=0.02, dt=dt).run()
+        assert m.filter_applications == 8                # at 0.0025, 0.005, ..., 0.02 s
+    m = dambreak_model(0.1, settle=False)                # the step rule: every 30 steps
+    Simulation(m, stop_iteration=95, dt=2.0e-4).run()
+    assert m.filter_applications == 3
