@@ -40,10 +40,10 @@ class PhysicsParams(StrictModel):
     sound_speed_factor: float = _f(
         16.0, "-", "k in c0 = k*sqrt(g*h0); k = 16 gives the paper's B = 256 g h0 rho0/gamma", gt=0)
     h_factor: float = _f(
-        1.4, "-", "smoothing length h = h_factor * particle spacing; the paper uses 1.3, but with "
-        "dynamic boundaries 1.3 lets the fluid row on a floor slide unstably in still water "
-        "(tests/physics/test_still_water.py), so the default is 1.4 (DualSPHysics: 1.414)",
-        gt=0.5, le=3.0)
+        2.0, "-", "smoothing length h = h_factor * particle spacing; the paper uses 1.3 (which lets "
+        "the fluid row on a floor slide in still water); 2.0 keeps the height of solitary and "
+        "regular waves over 40 depths where 1.3-1.4 lose a third of it (docs/validation/"
+        "fidelity.md)", gt=0.5, le=3.0)
     viscosity: Literal["laminar", "artificial"] = _f(
         "laminar", "-", "'laminar' = Lo & Shao (Eq. 6); 'artificial' = Monaghan (1992)")
     nu0: float = _f(1.0e-6, "m^2/s", "kinematic viscosity of water for the laminar term (Eq. 6)", ge=0)
@@ -69,7 +69,16 @@ class PhysicsParams(StrictModel):
         None, "s", "apply the density filter every this many seconds of simulated time instead "
         "of every filter_every steps, so that a change of spacing or h_factor (which changes dt) "
         "does not change how often it acts; unset: filter_every", gt=0)
-    boundary_layers: int = _f(3, "-", "number of staggered dynamic-boundary particle layers", ge=2, le=6)
+    boundary_layers: int | None = _f(
+        None, "-", "number of staggered dynamic-boundary particle layers; unset: enough for the "
+        "kernel support of the fluid next to a wall, max(3, ceil(2 h_factor - 1))", ge=2, le=6)
+
+    @model_validator(mode="after")
+    def _layers(self):
+        if self.boundary_layers is None:
+            # layer k sits (k + 1/2) spacings behind the wall, (k + 1) from the first fluid row
+            self.__dict__["boundary_layers"] = max(3, math.ceil(2.0 * self.h_factor - 1.0 - 1e-9))
+        return self
 
 
 class TimeParams(StrictModel):

@@ -1,14 +1,15 @@
 """A solitary wave in a flat flume: h0 = 0.2 m, H0 = 0.07 m, piston with the paper's
-Eq. 17-18, spacing 0.02 m (10 particles per depth, about 35 s).
+Eq. 17-18, spacing 0.02 m (10 particles per depth, about 40 s a run).
 
-Asserted (the targets, with what this resolution reaches; numbers printed with -s and
-reported in docs/validation.md):
+Asserted (numbers printed with -s; the study behind the default kernel is
+docs/validation/fidelity.md):
 - the crest reaches 10 h0 from the paddle at the speed of Eq. 16 within 5 %;
-- its height there is within 25 % of H0 (target 10 %; measured 80 %);
-- at 20 h0 it keeps at least 80 % of its height at 10 h0 (target 90 %; measured 84 %); the
-  loss is the MLS density filter's, see test_filter_is_what_damps_the_wave;
+- its height there is within 15 % of H0 (the first-order paddle makes it about 7 % high);
+- at 20 h0 it keeps at least 90 % of its height at 10 h0 with the default h = 2.0 dx;
+- with the former default h = 1.4 dx it does not (about 84 %): the kernel support is what
+  keeps the height, see test_the_kernel_support_keeps_the_height;
 - the profile at 10 h0 against Eq. 14 (crest aligned) has A_r within 0.25 of 1, P_d < 0.4 and
-  r > 0.9 (measured 0.94, 0.28, 0.93).
+  r > 0.9.
 """
 
 from pathlib import Path
@@ -48,8 +49,8 @@ def test_crest_height_and_speed(mls):
           f"at 20 h0 ({h20 / h10:.0%} of 10 h0); speed {c:.3f} m/s (Eq. 16: "
           f"{solitary_celerity(H0, h0):.3f})")
     assert c == pytest.approx(solitary_celerity(H0, h0), rel=0.05)
-    assert abs(h10 - H0) < 0.25 * H0
-    assert h20 >= 0.80 * h10
+    assert abs(h10 - H0) < 0.15 * H0
+    assert h20 >= 0.90 * h10
 
 
 def test_profile_against_eq14(mls):
@@ -62,15 +63,17 @@ def test_profile_against_eq14(mls):
     assert abs(a.A_r - 1.0) < 0.25 and a.P_d < 0.4 and a.correlation > 0.9
 
 
-def test_filter_is_what_damps_the_wave(mls):
-    """Without the density filter the crest is higher at both gauges: the MLS filter (every 30
-    steps) is what damps the wave (the kinetic energy falls by 20 % between 0.8 m and 4 m from
-    the paddle with it, and stays within 1 % without it; reported in docs/validation.md)."""
-    r0, t0, e0 = _run('physics.density_filter="none"')
-    h10, _ = _crest(t0, e0[:, 0])
-    h20, _ = _crest(t0, e0[:, 1])
-    hm10, _ = _crest(mls[1], mls[2][:, 0])
-    hm20, _ = _crest(mls[1], mls[2][:, 1])
-    print(f"\nno filter: {h10:.4f} -> {h20:.4f} m ({h20 / h10:.0%}); MLS: {hm10:.4f} -> {hm20:.4f} m "
-          f"({hm20 / hm10:.0%})")
-    assert h10 > hm10 and h20 > hm20
+def test_the_kernel_support_keeps_the_height(mls):
+    """With the former default h = 1.4 dx (about 25 neighbours) the crest loses more than a
+    tenth of its height between 10 and 20 h0; with the default 2.0 dx (about 50) it keeps it,
+    and it is higher at 20 h0 than the 1.4 dx wave by more than 10 % of H0."""
+    r1, t1, e1 = _run("physics.h_factor=1.4")
+    h10, _ = _crest(t1, e1[:, 0])
+    h20, _ = _crest(t1, e1[:, 1])
+    d10, _ = _crest(mls[1], mls[2][:, 0])
+    d20, _ = _crest(mls[1], mls[2][:, 1])
+    print(f"\nh = 1.4 dx: {h10:.4f} -> {h20:.4f} m ({h20 / h10:.0%}); default: {d10:.4f} -> "
+          f"{d20:.4f} m ({d20 / d10:.0%})")
+    assert h20 < 0.90 * h10
+    assert d20 >= 0.90 * d10
+    assert d20 > h20 + 0.1 * H0

@@ -3,9 +3,10 @@
 What is asserted, and why not more: the gauges must read the still-water level the particles
 represent within dx/2, the water behind the sea wall must stay dry, the overtopped volume must
 stay zero, the force on the sea wall must match hydrostatics, and the water as a whole must stay
-still - 90 % of the particles slower than 2 % of sqrt(g h) after 2 s, the median below 0.5 %.
-The largest speed is only bounded at 10 % of sqrt(g h) (measured 6 %; about 5 % of the particles
-exceed 2 %): next to the 1:2 seaward face the dynamic boundary particles and the
+still - 90 % of the particles slower than 2.5 % of sqrt(g h) after 2 s (2 % before the default
+kernel became h = 2.0 dx, which measures 2.2 %), the median below 0.5 %.
+The largest speed is only bounded at 15 % of sqrt(g h) (measured 11 % with the default
+h = 2.0 dx, 6 % with 1.4 dx; 11 % of the particles exceed 2 %): next to the 1:2 seaward face the dynamic boundary particles and the
 symmetric pressure gradient (Eq. 5) drive a persistent spurious current of 0.05-0.3 m/s in a thin
 layer along the face (measured and discussed in docs/model.md; the same happens with
 a staircase lattice wall, with density diffusion, and at dx = 0.01 m).  It is printed with -s.
@@ -40,9 +41,14 @@ def test_water_stays_still(still):
           f"median {np.median(speed):.5f} m/s, {np.mean(speed > 0.02 * c):.1%} above 2% of "
           f"sqrt(gh) = {0.02 * c:.4f} m/s")
     assert m.time == pytest.approx(2.0)
-    assert q90 < 0.02 * c
+    # 2.2 % of sqrt(gh) with the default h = 2.0 dx (under 2 % at 1.4 dx): the wider kernel lets
+    # the water next to the slope and the wall move a little more (docs/validation/fidelity.md)
+    assert q90 < 0.025 * c
     assert np.median(speed) < 0.005 * c
-    assert speed.max() < 0.10 * c
+    # the spurious current along the 1:2 face is stronger with the wider default kernel: 11 % of
+    # sqrt(gh) (0.18 m/s) at h = 2.0 dx against 6 % at 1.4 dx, the walls' shortfall that modified
+    # dynamic boundaries are to remove
+    assert speed.max() < 0.15 * c
 
 
 def test_gauges_read_the_level(still):
