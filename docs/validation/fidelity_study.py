@@ -51,8 +51,18 @@ def _case(data: dict, sets=()):
     return validate_case(data)
 
 
+LAYERS = {"mode": "3"}      # boundary layers: "3" (the default) or "auto" (enough for the kernel)
+
+
+def layers_for(h: float) -> int:
+    """Boundary layers for the whole kernel support of the first fluid row: the row sits Delta/2
+    in front of the wall and layer k at (k + 1/2) Delta behind it, (k + 1) Delta from the row, so
+    a support 2h reaches ceil(2 h / Delta - 1) layers (3 for h up to 2 Delta, 4 for 2.5 Delta)."""
+    return 3 if LAYERS["mode"] == "3" else max(3, math.ceil(2.0 * h - 1.0 - 1e-9))
+
+
 def _physics(h: float) -> dict:
-    return {"h_factor": h, "filter_interval": FILTER_INTERVAL}
+    return {"h_factor": h, "filter_interval": FILTER_INTERVAL, "boundary_layers": layers_for(h)}
 
 
 # ---------------------------------------------------------------------------- solitary
@@ -227,7 +237,7 @@ def run_dambreak(h: float, res: int) -> dict:
     (s, m), unshifted and after the best release delay in [0, 0.1] s, as tests/physics/test_dambreak.py."""
     from coastsph import load_case
     from coastsph.runner import run_case
-    case = load_case("dambreak", [f"physics.h_factor={h}",
+    case = load_case("dambreak", [f"physics.h_factor={h}", f"physics.boundary_layers={layers_for(h)}",
                                   f"physics.filter_interval={FILTER_INTERVAL}", "end_time=1.0",
                                   "output.probes={every=0.01}", "output.vtk={}",
                                   "output.images={}", "output.checkpoint={}"])
@@ -262,7 +272,10 @@ def main(argv=None) -> None:
     ap.add_argument("--res", type=int, nargs="*", default=[10])
     ap.add_argument("--ratio", type=float, nargs="*", default=[0.35, 0.1])
     ap.add_argument("--out", type=Path, default=OUT)
+    ap.add_argument("--layers", choices=["3", "auto"], default="3",
+                    help="boundary layers: 3 (the default) or enough for the kernel support")
     a = ap.parse_args(argv)
+    LAYERS["mode"] = a.layers
     a.out.mkdir(parents=True, exist_ok=True)
     if a.study == "report":
         report(a.out)
@@ -272,11 +285,11 @@ def main(argv=None) -> None:
     if path.is_file():
         for ln in path.read_text().splitlines():
             d = json.loads(ln)
-            done.add((d["h"], d["res"], d.get("ratio")))
+            done.add((d["h"], d["res"], d.get("ratio"), d.get("layers", 3)))
     for res in a.res:
         for h in a.h:
             for ratio in (a.ratio if a.study == "solitary" else [None]):
-                if (h, res, ratio) in done:
+                if (h, res, ratio, layers_for(h)) in done:
                     continue
                 t0 = time.time()
                 try:
@@ -286,6 +299,7 @@ def main(argv=None) -> None:
                     out = {"study": a.study, "h": h, "res": res, "ratio": ratio,
                            "error": f"{type(e).__name__}: {e}"}
                 out.setdefault("ratio", ratio)
+                out["layers"] = layers_for(h)
                 with open(path, "a") as fh:
                     fh.write(json.dumps(out) + "\n")
                 print(f"{a.study} h={h} res={res} ratio={ratio}: {time.time() - t0:.0f} s",
@@ -297,48 +311,74 @@ def _load(out: Path, study: str) -> list[dict]:
     return [json.loads(ln) for ln in p.read_text().splitlines()] if p.is_file() else []
 
 
+def _volumes(d: dict) -> tuple[float, float]:
+    """Volume above the still water (over the theoretical 4 h0^2 sqrt(H/3h0)) in the crest window
+    and in the tail behind it, from the stored profile, with the surface gauge's reading of the
+    undisturbed water ahead of the wave (x > crest + 3.8/n) taken as the zero: the 0.5
+    volume-fraction surface sits a few millimetres off the lattice's still-water level, which
+    over metres of flume is a volume of the order of the wave's own."""
+    H = d["ratio"] * H0_DEPTH
+    x = np.asarray(d["profile_x"])
+    e = np.asarray(d["profile_eta"])
+    n = math.sqrt(3 * H / (4 * H0_DEPTH ** 2 * (H0_DEPTH + H)))
+    xc = float(x[np.argmax(e)])
+    ahead = x > xc + 3.8 / n
+    zero = float(np.median(e[ahead])) if ahead.sum() >= 5 else 0.0
+    e = e - zero
+    dxp = x[1] - x[0]
+    v = 4.0 * H0_DEPTH ** 2 * math.sqrt(H / (3.0 * H0_DEPTH))
+    win = (x > xc - 3.8 / n) & (x < xc + 3.8 / n)
+    tail = (x > 1.5) & (x <= xc - 3.8 / n)
+    return float(e[win].sum() * dxp) / v, float(e[tail].sum() * dxp) / v
+
+
 def report(out: Path) -> None:
     """Print the Markdown tables of fidelity.md from the JSON lines."""
     rows = _load(out, "solitary")
-    print("| H/h0 | Delta | h/Delta | crest/H0 at 10, 20, 30, 40 h0 | 40/10 | speed / theory | "
+    print("| H/h0 | Delta | h/Delta | layers | crest/H0 at 10, 20, 30, 40 h0 | 40/10 | speed / theory | "
           "crest volume | tail volume | tail rms/H0 | particle-scale KE | wall s per sim s |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
-    for d in sorted(rows, key=lambda d: (-d["ratio"], d["res"], d["h"])):
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for d in sorted(rows, key=lambda d: (-d["ratio"], d["res"], d["h"], d.get("layers", 3))):
+        lay = d.get("layers", 3)
         if "error" in d:
-            print(f"| {d['ratio']} | h0/{d['res']} | {d['h']} | {d['error'][:60]} |||||||")
+            print(f"| {d['ratio']} | h0/{d['res']} | {d['h']} | {lay} | {d['error'][:60]} |||||||")
             continue
         c = d["crest"]
-        print(f"| {d['ratio']} | h0/{d['res']} | {d['h']} | " + ", ".join(f"{v:.3f}" for v in c)
+        vc, vt = _volumes(d)
+        print(f"| {d['ratio']} | h0/{d['res']} | {d['h']} | {lay} | " + ", ".join(f"{v:.3f}" for v in c)
               + f" | {c[3] / c[0]:.3f} | {d['speed'] / d['speed_theory']:.3f} | "
-              f"{d['volume_crest']:.3f} | {d['volume_tail']:+.3f} | {d['tail_rms']:.3f} | "
+              f"{vc:.3f} | {vt:+.3f} | {d['tail_rms']:.3f} | "
               f"{d['ke_particle_scale']:.4f} | {d['wall_per_sim_s']:.1f} |")
     rows = _load(out, "regular")
-    print("\n| Delta | h/Delta | H/H_target at 1, 3, 5 L | 5 L / 1 L | wall s per sim s |")
-    print("|---|---|---|---|---|")
-    for d in sorted(rows, key=lambda d: (d["res"], d["h"])):
+    print("\n| Delta | h/Delta | layers | H/H_target at 1, 3, 5 L | 5 L / 1 L | wall s per sim s |")
+    print("|---|---|---|---|---|---|")
+    for d in sorted(rows, key=lambda d: (d["res"], d["h"], d.get("layers", 3))):
+        lay = d.get("layers", 3)
         if "error" in d:
-            print(f"| h/{d['res']} | {d['h']} | {d['error'][:60]} |||")
+            print(f"| h/{d['res']} | {d['h']} | {lay} | {d['error'][:60]} |||")
             continue
         hh = d["height"]
-        print(f"| h/{d['res']} | {d['h']} | " + ", ".join(f"{v:.3f}" for v in hh) +
+        print(f"| h/{d['res']} | {d['h']} | {lay} | " + ", ".join(f"{v:.3f}" for v in hh) +
               f" | {hh[2] / hh[0]:.3f} | {d['wall_per_sim_s']:.1f} |")
     rows = _load(out, "still")
-    print("\n| h/Delta | largest fluid speed after 2 s (m/s) | in the floor rows (m/s) |")
-    print("|---|---|---|")
-    for d in sorted(rows, key=lambda d: d["h"]):
-        if "error" in d:
-            print(f"| {d['h']} | {d['error'][:60]} | |")
-            continue
-        print(f"| {d['h']} | {d['max_speed']:.4f} | {d['floor_max_speed']:.4f} |")
-    rows = _load(out, "dambreak")
-    print("\n| h/Delta | front rms vs Koshizuka & Oka (m), unshifted / best delay | steps to 1 s | "
-          "wall s per sim s |")
+    print("\n| h/Delta | layers | largest fluid speed after 2 s (m/s) | in the floor rows (m/s) |")
     print("|---|---|---|---|")
-    for d in sorted(rows, key=lambda d: d["h"]):
+    for d in sorted(rows, key=lambda d: (d["h"], d.get("layers", 3))):
+        lay = d.get("layers", 3)
         if "error" in d:
-            print(f"| {d['h']} | {d['error'][:60]} | | |")
+            print(f"| {d['h']} | {lay} | {d['error'][:60]} | |")
             continue
-        print(f"| {d['h']} | {d['front_rms']:.3f} / {d['front_rms_delay']:.3f} | {d['steps']} | "
+        print(f"| {d['h']} | {lay} | {d['max_speed']:.4f} | {d['floor_max_speed']:.4f} |")
+    rows = _load(out, "dambreak")
+    print("\n| h/Delta | layers | front rms vs Koshizuka & Oka (m), unshifted / best delay | "
+          "steps to 1 s | wall s per sim s |")
+    print("|---|---|---|---|---|")
+    for d in sorted(rows, key=lambda d: (d["h"], d.get("layers", 3))):
+        lay = d.get("layers", 3)
+        if "error" in d:
+            print(f"| {d['h']} | {lay} | {d['error'][:60]} | | |")
+            continue
+        print(f"| {d['h']} | {lay} | {d['front_rms']:.3f} / {d['front_rms_delay']:.3f} | {d['steps']} | "
               f"{d['wall_per_sim_s']:.1f} |")
 
 
