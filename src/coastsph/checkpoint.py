@@ -163,4 +163,4 @@ def restore_model(model, arrays: dict) -> None:
         order, cs = sort_by_cell(ref[0], ref[1], model.grid)
         if np.array_equal(order, np.arange(len(p))):
             model.sort_x, model.sort_z = (np.ascontiguousarray(a) for a in ref)
-            model.cell_start = cs
+            model.set_cells(cs)

@@ -28,6 +28,9 @@ sweep touches only its own column and the next, so the columns are cut into ``N_
 blocks of about equal work (:func:`column_blocks`), the blocks are swept in
 parallel except their last columns, and then the last columns are swept in parallel.  The
 blocks do not depend on the thread count, so neither does the summation order nor the result.
+Each column is ordered by z (:mod:`coastsph.neighbours`), so a particle's candidates are the
+run of its own and the next column within one cell side in z, gathered without a branch; wall
+particles with no fluid in their 3 x 3 cells are skipped.
 
 Two passes per force evaluation when SPS is on and not lagged:
 1. ``sps_pass`` (a gather loop) - velocity gradient (Eq. 9) of every fluid particle from its
@@ -52,7 +55,7 @@ import numpy as np
 from numba import njit, prange
 
 from .kernels import wendland_alpha, wendland_fac, wendland_w
-from .neighbours import CELLS_PER_RADIUS, stencil
+from .neighbours import CELLS_PER_RADIUS, near_fluid, stencil
 from .particles import FLUID
 from .terms.artificial_pressure import artificial_pressure_pair
 from .terms.continuity import continuity_pair
@@ -206,7 +209,12 @@ class Stress(NamedTuple):
 
 class CellList(NamedTuple):
     """Particles sorted by cell: cell c holds cell_start[c] .. cell_start[c + 1] - 1; cells are
-    column-major (c = cx * ncz + cz) on the grid of origin (xmin, zmin) and side ``cell`` (m)."""
+    column-major (c = cx * ncz + cz) on the grid of origin (xmin, zmin) and side ``cell`` (m).
+    ``zs``: each particle's z (m) at the sort, by which every column is ordered
+    (:func:`coastsph.neighbours.sort_by_cell`); ``near``: 1 where fluid was stored in the
+    particle's 3 x 3 cells at the sort (:func:`coastsph.neighbours.near_fluid`; a wall particle
+    with 0 is skipped).  No particle may have moved more than cell / 2 - h from where it was
+    sorted (the model re-sorts before that)."""
 
     start: np.ndarray
     xmin: float
@@ -214,11 +222,19 @@ class CellList(NamedTuple):
     cell: float
     ncx: int
     ncz: int
+    zs: np.ndarray
+    near: np.ndarray
 
     @classmethod
-    def of(cls, cell_start, grid) -> "CellList":
+    def of(cls, cell_start, grid, zs, near) -> "CellList":
         return cls(cell_start, float(grid.xmin), float(grid.zmin), float(grid.cell),
-                   int(grid.ncx), int(grid.ncz))
+                   int(grid.ncx), int(grid.ncz), zs, near)
+
+    @classmethod
+    def sorted(cls, cell_start, grid, zs, kind) -> "CellList":
+        """The cell list of particles just sorted (``zs`` their z, ``kind`` their kinds)."""
+        return cls.of(cell_start, grid, zs, near_fluid(cell_start, kind, int(grid.ncx),
+                                                         int(grid.ncz), FLUID))
 
 
 class Rates(NamedTuple):
@@ -291,6 +307,17 @@ def column_blocks(cell_start, ncx, ncz, nblocks, kind):
         k += 1
     bounds[k] = ncx
     return bounds[:k + 1]
+
+
+@njit(cache=True)
+def two_column_capacity(cell_start, ncx, ncz):
+    """The most particles in two adjacent cell columns (at least 1): the longest candidate list
+    a particle of a column sweep can have."""
+    cap = 1
+    for c in range(ncx):
+        c2 = min(c + 2, ncx)
+        cap = max(cap, cell_start[c2 * ncz] - cell_start[c * ncz])
+    return cap
 
 
 @dataclass(frozen=True)
@@ -380,10 +407,17 @@ def build_interaction(options: Options | None = None) -> Interaction:
             store_sps(a, dudx, dudz, dwdx, dwdz, rho[a], cs_dl2, ci_dl2, txx, txz, tzz, nut)
 
     @njit(cache=True, error_model="numpy", fastmath=True)
-    def sweep_column(c, pa, pres, tau, cells, prm, out, grad):
+    def sweep_column(c, pa, pres, tau, cells, prm, out, grad, buf):
         """Every pair whose lower-indexed member is stored in column ``c``: the pairs inside
         column ``c`` (b > a) and those with column ``c + 1``.  Each pair's contribution is added
-        to a and its reaction to b.  Writes only to the particles of columns c and c + 1."""
+        to a and its reaction to b.  Writes only to the particles of columns c and c + 1.
+
+        The columns are ordered by the z of the last sort (``cells.zs``), so a particle's
+        candidates in a column are the contiguous run within one cell side of it in z (a
+        sliding window in the next column).  The candidates within 2h are first gathered into
+        ``buf`` (scratch, at least as long as two columns) without a branch, then the pairs
+        are evaluated: in a disordered flow about half the candidates are in reach, and a
+        branch on each would be mispredicted half the time (it cost a third of the pass)."""
         x, z, u, w, rho, mass, kind, uv, wv = pa
         pr2 = pres.pr2
         irho2 = pres.irho2
@@ -391,6 +425,9 @@ def build_interaction(options: Options | None = None) -> Interaction:
         cell_start = cells.start
         ncx = cells.ncx
         ncz = cells.ncz
+        zs = cells.zs
+        near = cells.near
+        reach = cells.cell
         fx, fz, drho, xu, xw, vmax = out
         gxx, gxz, gzx, gzz = grad
         h = prm[P_H]
@@ -408,146 +445,160 @@ def build_interaction(options: Options | None = None) -> Interaction:
         r2max = 4.0 * h * h
         cexp = 0.5 * (gam - 1.0)
         col = c * ncz
-        nxt = col + ncz
+        a0 = cell_start[col]
+        a1 = cell_start[col + ncz]
         has_next = c + 1 < ncx
-        for r in range(ncz):
-            lo = max(r - 1, 0)
-            hi = min(r + 2, ncz)
-            end_same = cell_start[col + hi]
-            for a in range(cell_start[col + r], cell_start[col + r + 1]):
-                xa = x[a]
-                za = z[a]
-                ua = u[a]
-                wa = w[a]
-                rhoa = rho[a]
-                ma = mass[a]
-                fa = kind[a] == FLUID
-                if wall_visc:
-                    uva = uv[a]
-                    wva = wv[a]
-                pa_ = pr2[a]
-                ira2 = irho2[a]
-                sa_xx = txx[a] * ira2
-                sa_xz = txz[a] * ira2
-                sa_zz = tzz[a] * ira2
-                ca = 0.0 if use_laminar else c0 * (rhoa / rho0) ** cexp
-                dra = 0.0
-                fxa = 0.0
-                fza = 0.0
-                xua = 0.0
-                xwa = 0.0
-                vma = 0.0
-                g1a = 0.0
-                g2a = 0.0
-                g3a = 0.0
-                g4a = 0.0
-                for part in range(2):
-                    if part == 0:
-                        b0 = a + 1
-                        b1 = end_same
-                    else:
-                        if not has_next:
-                            break
-                        b0 = cell_start[nxt + lo]
-                        b1 = cell_start[nxt + hi]
-                    for b in range(b0, b1):
-                        dx = xa - x[b]
-                        dz = za - z[b]
-                        r2 = dx * dx + dz * dz
-                        if r2 >= r2max:
-                            continue
-                        fb = kind[b] == FLUID
-                        if not (fa or fb):
-                            continue   # boundary-boundary pairs do not interact
-                        rr = math.sqrt(r2)
-                        fac = wendland_fac(rr, h, alpha)
-                        gx = fac * dx
-                        gz = fac * dz
-                        mb = mass[b]
-                        rhob = rho[b]
-                        dux = ua - u[b]
-                        duz = wa - w[b]
-                        # continuity: m_b u_ab.grad_a W to a, m_a u_ab.grad_a W to b
-                        dra += continuity_pair(mb, dux, duz, gx, gz)
-                        drho[b] += continuity_pair(ma, dux, duz, gx, gz)
-                        irs = 1.0 / (rhoa + rhob)
-                        ire = 1.0 / (r2 + eta2)
-                        if wall_visc and not (fa and fb):
-                            # a wall pair under mDBC: the viscous terms see the wall's
-                            # physics.wall_slip velocity, continuity the mirrored one
-                            dux = uva - uv[b]
-                            duz = wva - wv[b]
-                        mu = h * (dux * dx + duz * dz) * ire
-                        amu = abs(mu)
-                        # momentum per unit mass of the partner: t to a (times m_b), -t to b
-                        pb_ = pr2[b]
-                        sg = pressure_pair(1.0, pa_, pb_)
-                        if use_ap:
-                            wr = wendland_w(rr, h, alpha) * ap_iwdp
-                            sg += artificial_pressure_pair(1.0, ap_eps, pa_, pb_, wr)
-                        if not use_laminar:
-                            cb = c0 * (rhob / rho0) ** cexp
-                            sg += artificial_pair(1.0, avisc, 0.5 * (ca + cb), irs, mu)
-                        tx = sg * gx
-                        tz = sg * gz
-                        if use_laminar:
-                            lv = laminar_pair(1.0, nu0, irs, fac * r2, ire)
-                            tx += lv * dux
-                            tz += lv * duz
-                        if fa and fb:
-                            if use_dd:
-                                dd = diffusion_pair(dd_coef, 1.0, rhoa - rhob, -dd_h * dz,
-                                                    fac * r2, ire)
-                                dra += dd * (mb / rhob)
-                                drho[b] -= dd * (ma / rhoa)
-                            if use_sps:
-                                irb2 = irho2[b]
-                                sxx = sa_xx + txx[b] * irb2
-                                sxz = sa_xz + txz[b] * irb2
-                                szz = sa_zz + tzz[b] * irb2
-                                tx += sxx * gx + sxz * gz
-                                tz += sxz * gx + szz * gz
-                                if lagged_sps:
-                                    g1, g2, g3, g4 = velocity_gradient_pair(1.0, dux, duz, gx, gz)
-                                    vb = mb / rhob
-                                    va = ma / rhoa
-                                    g1a += vb * g1
-                                    g2a += vb * g2
-                                    g3a += vb * g3
-                                    g4a += vb * g4
-                                    gxx[b] += va * g1
-                                    gxz[b] += va * g2
-                                    gzx[b] += va * g3
-                                    gzz[b] += va * g4
-                            if use_xsph:
-                                xs = xsph_pair(1.0, irs, wendland_w(rr, h, alpha))
-                                xua -= mb * xs * dux
-                                xwa -= mb * xs * duz
-                                xu[b] += ma * xs * dux
-                                xw[b] += ma * xs * duz
-                        if fa:
-                            fxa += mb * tx
-                            fza += mb * tz
-                            if amu > vma:
-                                vma = amu
-                        if fb:
-                            fx[b] -= ma * tx
-                            fz[b] -= ma * tz
-                            if amu > vmax[b]:
-                                vmax[b] = amu
-                drho[a] += dra
+        n1 = cell_start[col + 2 * ncz] if has_next else a1
+        lo_ptr = a1          # the first particle of column c + 1 within reach below a
+        for a in range(a0, a1):
+            if near[a] == 0:
+                continue   # a dry wall particle: no fluid within 2h
+            xa = x[a]
+            za = z[a]
+            zsa = zs[a]
+            ztop = zsa + reach
+            k = 0
+            for b in range(a + 1, a1):
+                if zs[b] >= ztop:
+                    break
+                dx = xa - x[b]
+                dz = za - z[b]
+                buf[k] = b
+                k += np.int64(dx * dx + dz * dz < r2max)
+            if has_next:
+                zbot = zsa - reach
+                while lo_ptr < n1 and zs[lo_ptr] <= zbot:
+                    lo_ptr += 1
+                for b in range(lo_ptr, n1):
+                    if zs[b] >= ztop:
+                        break
+                    dx = xa - x[b]
+                    dz = za - z[b]
+                    buf[k] = b
+                    k += np.int64(dx * dx + dz * dz < r2max)
+            if k == 0:
+                continue
+            ua = u[a]
+            wa = w[a]
+            rhoa = rho[a]
+            ma = mass[a]
+            fa = kind[a] == FLUID
+            if wall_visc:
+                uva = uv[a]
+                wva = wv[a]
+            pa_ = pr2[a]
+            ira2 = irho2[a]
+            sa_xx = txx[a] * ira2
+            sa_xz = txz[a] * ira2
+            sa_zz = tzz[a] * ira2
+            ca = 0.0 if use_laminar else c0 * (rhoa / rho0) ** cexp
+            dra = 0.0
+            fxa = 0.0
+            fza = 0.0
+            xua = 0.0
+            xwa = 0.0
+            vma = 0.0
+            g1a = 0.0
+            g2a = 0.0
+            g3a = 0.0
+            g4a = 0.0
+            for kk in range(k):
+                b = buf[kk]
+                dx = xa - x[b]
+                dz = za - z[b]
+                r2 = dx * dx + dz * dz
+                fb = kind[b] == FLUID
+                if not (fa or fb):
+                    continue   # boundary-boundary pairs do not interact
+                rr = math.sqrt(r2)
+                fac = wendland_fac(rr, h, alpha)
+                gx = fac * dx
+                gz = fac * dz
+                mb = mass[b]
+                rhob = rho[b]
+                dux = ua - u[b]
+                duz = wa - w[b]
+                # continuity: m_b u_ab.grad_a W to a, m_a u_ab.grad_a W to b
+                dra += continuity_pair(mb, dux, duz, gx, gz)
+                drho[b] += continuity_pair(ma, dux, duz, gx, gz)
+                irs = 1.0 / (rhoa + rhob)
+                ire = 1.0 / (r2 + eta2)
+                if wall_visc and not (fa and fb):
+                    # a wall pair under mDBC: the viscous terms see the wall's
+                    # physics.wall_slip velocity, continuity the mirrored one
+                    dux = uva - uv[b]
+                    duz = wva - wv[b]
+                mu = h * (dux * dx + duz * dz) * ire
+                amu = abs(mu)
+                # momentum per unit mass of the partner: t to a (times m_b), -t to b
+                pb_ = pr2[b]
+                sg = pressure_pair(1.0, pa_, pb_)
+                if use_ap:
+                    wr = wendland_w(rr, h, alpha) * ap_iwdp
+                    sg += artificial_pressure_pair(1.0, ap_eps, pa_, pb_, wr)
+                if not use_laminar:
+                    cb = c0 * (rhob / rho0) ** cexp
+                    sg += artificial_pair(1.0, avisc, 0.5 * (ca + cb), irs, mu)
+                tx = sg * gx
+                tz = sg * gz
+                if use_laminar:
+                    lv = laminar_pair(1.0, nu0, irs, fac * r2, ire)
+                    tx += lv * dux
+                    tz += lv * duz
+                if fa and fb:
+                    if use_dd:
+                        dd = diffusion_pair(dd_coef, 1.0, rhoa - rhob, -dd_h * dz,
+                                            fac * r2, ire)
+                        dra += dd * (mb / rhob)
+                        drho[b] -= dd * (ma / rhoa)
+                    if use_sps:
+                        irb2 = irho2[b]
+                        sxx = sa_xx + txx[b] * irb2
+                        sxz = sa_xz + txz[b] * irb2
+                        szz = sa_zz + tzz[b] * irb2
+                        tx += sxx * gx + sxz * gz
+                        tz += sxz * gx + szz * gz
+                        if lagged_sps:
+                            g1, g2, g3, g4 = velocity_gradient_pair(1.0, dux, duz, gx, gz)
+                            vb = mb / rhob
+                            va = ma / rhoa
+                            g1a += vb * g1
+                            g2a += vb * g2
+                            g3a += vb * g3
+                            g4a += vb * g4
+                            gxx[b] += va * g1
+                            gxz[b] += va * g2
+                            gzx[b] += va * g3
+                            gzz[b] += va * g4
+                    if use_xsph:
+                        xs = xsph_pair(1.0, irs, wendland_w(rr, h, alpha))
+                        xua -= mb * xs * dux
+                        xwa -= mb * xs * duz
+                        xu[b] += ma * xs * dux
+                        xw[b] += ma * xs * duz
                 if fa:
-                    fx[a] += fxa
-                    fz[a] += fza
-                    xu[a] += xua
-                    xw[a] += xwa
-                    if vma > vmax[a]:
-                        vmax[a] = vma
-                    if lagged_sps:
-                        gxx[a] += g1a
-                        gxz[a] += g2a
-                        gzx[a] += g3a
-                        gzz[a] += g4a
+                    fxa += mb * tx
+                    fza += mb * tz
+                    if amu > vma:
+                        vma = amu
+                if fb:
+                    fx[b] -= ma * tx
+                    fz[b] -= ma * tz
+                    if amu > vmax[b]:
+                        vmax[b] = amu
+            drho[a] += dra
+            if fa:
+                fx[a] += fxa
+                fz[a] += fza
+                xu[a] += xua
+                xw[a] += xwa
+                if vma > vmax[a]:
+                    vmax[a] = vma
+                if lagged_sps:
+                    gxx[a] += g1a
+                    gxz[a] += g2a
+                    gzx[a] += g3a
+                    gzz[a] += g4a
 
     @njit(parallel=True, cache=True, error_model="numpy", fastmath=True)
     def force_pass(pa, pres, tau, cells, prm, out, grad):
@@ -586,13 +637,15 @@ def build_interaction(options: Options | None = None) -> Interaction:
                 nnut[a] = 0.0
         bounds = column_blocks(cells.start, cells.ncx, cells.ncz, N_BLOCKS, kind)
         nb = bounds.shape[0] - 1
+        cap = two_column_capacity(cells.start, cells.ncx, cells.ncz)
         # phase 1: each block sweeps its columns but the last; phase 2: the last columns
         for phase in range(2):
             for k in prange(nb):
+                buf = np.empty(cap, dtype=np.int64)   # the block's candidate scratch
                 c_first = bounds[k] if phase == 0 else bounds[k + 1] - 1
                 c_end = bounds[k + 1] - 1 if phase == 0 else bounds[k + 1]
                 for c in range(c_first, c_end):
-                    sweep_column(c, pa, pres, tau, cells, prm, out, grad)
+                    sweep_column(c, pa, pres, tau, cells, prm, out, grad, buf)
         for a in prange(n):
             if kind[a] == FLUID:
                 az[a] -= g

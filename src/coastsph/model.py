@@ -238,10 +238,16 @@ class Model:
                 F = self.F
                 F.txx, F.txz, F.tzz, F.nut = (np.ascontiguousarray(a[order])
                                               for a in (F.txx, F.txz, F.tzz, F.nut))
-        self.cell_start = cs
         self.sort_x = src.x.copy()
         self.sort_z = src.z.copy()
+        self.set_cells(cs)
         self.sorts += 1
+
+    def set_cells(self, cell_start: np.ndarray) -> None:
+        """The cell lists of the sort just made (``sort_x``, ``sort_z`` and the state's order):
+        ``cell_start``, and the force pass's :class:`CellList` with its dry-wall flags."""
+        self.cell_start = cell_start
+        self.cells = CellList.sorted(cell_start, self.grid, self.sort_z, self.particles.kind)
 
     def _stale(self, s: Particles) -> bool:
         """True if a particle of state ``s`` drifted more than SKIN h / 2 from where it was at
@@ -282,7 +288,7 @@ class Model:
             pa = pa._replace(u=ue, w=we, uv=uv, wv=wv)
         pressures_and_reciprocals(s.rho, self.B, ph.rho0, ph.gamma, F.p, F.pr2, F.irho2)
         pres = PressureArrays(F.p, F.pr2, F.irho2)
-        cells = CellList.of(self.cell_start, self.grid)
+        cells = self.cells
         rates = Rates(F.ax, F.az, F.drho, F.vx, F.vz, F.visc_max)
         tau = Stress(F.txx, F.txz, F.tzz, F.nut)
         if self._lagged:

@@ -1,12 +1,14 @@
 """Cell-linked-list neighbour search.
 
 The domain box is cut into square cells of side ``cell >= 2h`` (the kernel support).  Particles
-are kept sorted by cell index ``cx * ncz + cz`` (column-major; counting sort, O(N)), so the
-particles of one column of three neighbouring cells form one contiguous range of the arrays: a
-particle's candidates are three contiguous slices, read with unit stride.  Column-major, because
-flumes are long: :mod:`coastsph.interaction` splits the columns into blocks of equal work that
-threads sweep in parallel.  ``cell_start[c] .. cell_start[c+1]`` are the
-particles of cell ``c``.  Particles outside the box are clamped into the edge cells (the
+are kept sorted by cell index ``cx * ncz + cz`` (column-major; counting sort, O(N)), and inside
+each cell by z (an insertion sort, near O(N) because the order changes little between sorts), so
+each cell column is one contiguous range of the arrays ordered by z: the particles of a column
+of three neighbouring cells are one contiguous slice read with unit stride, and the force pass
+(:mod:`coastsph.interaction`) narrows it to the particles within one cell side in z by a
+sliding window.  Column-major, because flumes are long: the force pass splits the columns into
+blocks of equal work that threads sweep in parallel.  ``cell_start[c] .. cell_start[c+1]`` are
+the particles of cell ``c``.  Particles outside the box are clamped into the edge cells (the
 simulation's domain check reports or removes them before that matters).
 """
 
@@ -98,10 +100,54 @@ def counting_sort(ids, ncells):
     return order, cell_start
 
 
+@njit(cache=True)
+def sort_within_cells(order, cell_start, key):
+    """Order each cell's particles by ``key`` (stable insertion sort of ``order`` in place; near
+    linear when the order is nearly sorted already, as it is from one cell sort to the next)."""
+    for c in range(cell_start.shape[0] - 1):
+        for i in range(cell_start[c] + 1, cell_start[c + 1]):
+            o = order[i]
+            k = key[o]
+            j = i - 1
+            while j >= cell_start[c] and key[order[j]] > k:
+                order[j + 1] = order[j]
+                j -= 1
+            order[j + 1] = o
+
+
+@njit(parallel=True, cache=True)
+def near_fluid(cell_start, kind, ncx, ncz, fluid_code):
+    """Per particle (int8): 1 if a particle of kind ``fluid_code`` is stored in its cell or one
+    of the eight around it.  Between two sorts no particle moves more than (cell - 2h) / 2, so
+    a particle with 0 has no fluid within 2h until the next sort: a dry wall particle, which
+    the force pass skips."""
+    nc = ncx * ncz
+    wet_cell = np.zeros(nc, dtype=np.int8)
+    for c in prange(nc):
+        for a in range(cell_start[c], cell_start[c + 1]):
+            if kind[a] == fluid_code:
+                wet_cell[c] = 1
+                break
+    out = np.zeros(kind.shape[0], dtype=np.int8)
+    for cx in prange(ncx):
+        for cz in range(ncz):
+            wet = 0
+            for i in range(max(cx - 1, 0), min(cx + 2, ncx)):
+                for j in range(max(cz - 1, 0), min(cz + 2, ncz)):
+                    wet |= wet_cell[i * ncz + j]
+            c = cx * ncz + cz
+            for a in range(cell_start[c], cell_start[c + 1]):
+                out[a] = wet
+    return out
+
+
 def sort_by_cell(x: np.ndarray, z: np.ndarray, grid: Grid):
-    """Return (order, cell_start) for positions x, z on ``grid``."""
+    """Return (order, cell_start) for positions x, z on ``grid``: by cell, and by z inside each
+    cell (so every cell column is ordered by z)."""
     ids = cell_ids(x, z, grid.xmin, grid.zmin, grid.cell, grid.ncx, grid.ncz)
-    return counting_sort(ids, grid.ncells)
+    order, cs = counting_sort(ids, grid.ncells)
+    sort_within_cells(order, cs, z)
+    return order, cs
 
 
 @njit(parallel=True, cache=True)

@@ -155,6 +155,50 @@ def test_sorted_input_unchanged_order():
     np.testing.assert_array_equal(order, np.arange(5))
 
 
+def test_columns_ordered_by_z_and_ties_stable():
+    """Inside each cell the particles are ordered by z (so each column is), ties keeping their
+    input order: the force pass's z windows rely on it."""
+    rng = np.random.default_rng(4)
+    grid = Grid.covering(0.0, 1.0, 0.0, 1.0, 0.25)
+    x = rng.uniform(0.0, 1.0, 400)
+    z = np.round(rng.uniform(0.0, 1.0, 400), 2)       # rounded: many ties
+    order, cs = sort_by_cell(x, z, grid)
+    assert np.array_equal(np.sort(order), np.arange(400))
+    zo = z[order]
+    for c in range(grid.ncx):
+        col = zo[cs[c * grid.ncz]:cs[(c + 1) * grid.ncz]]
+        assert np.all(np.diff(col) >= 0.0)
+    ids = (np.floor(x / 0.25) * grid.ncz + np.floor(z / 0.25)).astype(int)[order]
+    same = (np.diff(ids) == 0) & (np.diff(zo) == 0)
+    assert same.any() and np.all(np.diff(order)[same] > 0)    # stable on ties
+
+
+def test_near_fluid_flags_exactly_the_walls_with_fluid_in_reach():
+    """A wall particle is flagged dry (0) only if no fluid particle is stored in its 3 x 3
+    cells, so a dry one has no fluid within one cell side; fluid is never dry."""
+    from coastsph.neighbours import near_fluid
+    rng = np.random.default_rng(7)
+    grid = Grid.covering(0.0, 2.0, 0.0, 1.0, 0.1)
+    n = 600
+    x = rng.uniform(0.0, 2.0, n)
+    z = rng.uniform(0.0, 1.0, n)
+    kind = np.where((x < 0.8) & (z < 0.5), 0, 1).astype(np.int8)    # fluid (0) in one corner
+    order, cs = sort_by_cell(x, z, grid)
+    x, z, kind = x[order], z[order], kind[order]
+    near = near_fluid(cs, kind, grid.ncx, grid.ncz, 0)
+    assert np.all(near[kind == 0] == 1)
+    fl = kind == 0
+    d = np.hypot(x[:, None] - x[fl][None, :], z[:, None] - z[fl][None, :]).min(axis=1)
+    assert np.all(d[near == 0] >= grid.cell)                 # dry: no fluid within a cell side
+    assert np.any(near[kind == 1] == 0) and np.any(near[kind == 1] == 1)
+    cx = np.floor(x / 0.1).astype(int)
+    cz = np.floor(z / 0.1).astype(int)
+    fcx, fcz = cx[fl], cz[fl]
+    expect = np.array([np.any((np.abs(fcx - cx[i]) <= 1) & (np.abs(fcz - cz[i]) <= 1))
+                       for i in range(n)])
+    assert np.array_equal(near == 1, expect)
+
+
 # ---------------------------------------------------------------------------- hypothesis
 
 @st.composite

@@ -193,21 +193,23 @@ def _reference(arrs, p, v, viscosity, sps, xsph, diffusion=False, apress=False):
 
 # ---------------------------------------------------------------------------- compiled run
 
-def _run(arrs, cs, grid, p, prm, opts, tau=None):
+def _run(arrs, cs, grid, p, prm, opts, tau=None, zs=None):
     """One compiled force evaluation with ``opts``; ``tau`` the SPS stress to use (lagged) or
-    left in the stress arrays (garbage that must be ignored).  Returns every output."""
+    left in the stress arrays (garbage that must be ignored); ``zs`` the z at the sort (default:
+    the positions were not moved since).  Returns every output."""
     x, z, u, w, rho, m, kind = arrs
     n = len(x)
+    cells = CellList.sorted(cs, grid, z if zs is None else zs, kind)
     inter = build_interaction(opts)
     st = Stress.zeros(n) if tau is None else Stress(*(np.ascontiguousarray(a) for a in tau),
                                                     np.zeros(n))
     if inter.sps_pass is not None:
         for a in st:
             a[:] = np.nan  # must all be overwritten
-        inter.sps_pass(ParticleArrays(*arrs, u, w), CellList.of(cs, grid), prm, st)
+        inter.sps_pass(ParticleArrays(*arrs, u, w), cells, prm, st)
     out = Rates(*(np.full(n, np.nan) for _ in range(6)))
     grad = Stress(*(np.full(n, np.nan) for _ in range(4))) if opts.lagged else st
-    inter.force_pass(ParticleArrays(*arrs, u, w), PressureArrays.of(p, rho), st, CellList.of(cs, grid),
+    inter.force_pass(ParticleArrays(*arrs, u, w), PressureArrays.of(p, rho), st, cells,
                      prm, out, grad)
     res = dict(out._asdict())
     res.update(txx=st.txx, txz=st.txz, tzz=st.tzz, nut=st.nut)
@@ -372,11 +374,12 @@ def test_lagged_force_pass_consistent(viscosity, xsph):
 # ---------------------------------------------------------------------------- pair walk
 
 def _strip(seed, drift):
-    """A jittered strip of about 300 particles over some 40 cell columns (so the force pass
-    splits it into many column blocks), sorted on cells of side 2.1 h as the model's, then each
-    particle moved by up to ``drift`` (m) as between two sorts."""
+    """A jittered strip of about 600 particles over some 40 cell columns (so the force pass
+    splits it into many column blocks) and three cell rows (so its z windows cut the columns),
+    sorted on cells of side 2.1 h as the model's, then each particle moved by up to ``drift``
+    (m) as between two sorts.  Returns the arrays, cell starts, grid and the z at the sort."""
     rng = np.random.default_rng(seed)
-    nx, nz = 75, 4
+    nx, nz = 75, 8
     x = np.repeat(np.arange(nx) * DX, nz) + rng.uniform(-0.2, 0.2, nx * nz) * DX
     z = np.tile(np.arange(nz) * DX, nx) + rng.uniform(-0.2, 0.2, nx * nz) * DX
     n = x.size
@@ -389,15 +392,16 @@ def _strip(seed, drift):
     grid = Grid.covering(-DX, nx * DX, -DX, nz * DX, 2.1 * H)
     order, cs = sort_by_cell(x, z, grid)
     arrs = [np.ascontiguousarray(a[order]) for a in (x, z, u, w, rho, mass, kind)]
+    zs = arrs[1].copy()
     ang = rng.uniform(0.0, 2.0 * math.pi, n)
     arrs[0] = arrs[0] + drift * np.cos(ang)
     arrs[1] = arrs[1] + drift * np.sin(ang)
-    return arrs, cs, grid
+    return arrs, cs, grid, zs
 
 
 def test_column_blocks_cover_and_balance():
     from coastsph.interaction import N_BLOCKS, column_blocks
-    arrs, cs, grid = _strip(0, 0.0)
+    arrs, cs, grid, _ = _strip(0, 0.0)
     b = column_blocks(cs, grid.ncx, grid.ncz, N_BLOCKS, arrs[6])
     assert b[0] == 0 and b[-1] == grid.ncx
     assert np.all(np.diff(b) >= 2)                  # blocks at least two columns wide
@@ -417,12 +421,12 @@ def test_pair_walk_many_blocks_with_drift(lagged, seed):
     with particles drifted by up to 0.05 h since the sort, it still finds every pair and gives
     the reference's forces, density rates and (lagged) next SPS stress."""
     v, prm = _params()
-    arrs, cs, grid = _strip(seed, 0.049 * H)
+    arrs, cs, grid, zs = _strip(seed, 0.049 * H)
     p = _tait(arrs[4], v)
     ref = _reference(arrs, p, v, "laminar", True, True)
     opts = Options(sps=True, sps_lagged=lagged)
     tau = [ref[k] for k in ("txx", "txz", "tzz")] if lagged else None
-    out = _run(arrs, cs, grid, p, prm, opts, tau=tau)
+    out = _run(arrs, cs, grid, p, prm, opts, tau=tau, zs=zs)
     for name in ("ax", "az", "drho", "vx", "vz", "visc_max"):
         _close(out[name], ref[name], name)
     if lagged:
