@@ -9,7 +9,8 @@ import pytest
 from coastsph.casefile import validate_case
 from coastsph.errors import ConfigError
 from coastsph.wavemakers.bichromatic import BichromaticConfig, BichromaticPaddle
-from coastsph.wavemakers import (REGISTRY, ActiveAbsorption, FileConfig, FilePaddle, PaddleSite,
+from coastsph.wavemakers import (REGISTRY, ActiveAbsorption, FileConfig, FilePaddle,
+                                 FocusedConfig, IrregularConfig, PaddleSite,
                                  RegularConfig, RegularPaddle, SolitaryConfig, SolitaryPiston,
                                  WaveMaker, WaveMakerConfig, make_wavemaker, paddle_amplitude,
                                  paddle_x, ramp)
@@ -193,7 +194,9 @@ def test_the_registry_builds_each_maker_from_its_config(tmp_path):
     cfgs = {"solitary": SolitaryConfig(height=0.05),
             "regular": RegularConfig(height=0.03, period=1.2, order=2),
             "file": FileConfig(file=str(f), start_time=0.5),
-            "bichromatic": BichromaticConfig(heights=(0.03, 0.02), periods=(1.1, 1.3))}
+            "bichromatic": BichromaticConfig(heights=(0.03, 0.02), periods=(1.1, 1.3)),
+            "irregular": IrregularConfig(hm0=0.03, tp=1.2),
+            "focused": FocusedConfig(hm0=0.03, tp=1.2, focus_x=3.0, focus_time=8.0)}
     assert set(REGISTRY) == set(cfgs)
     for name, cfg in cfgs.items():
         assert cfg.wave == name and isinstance(cfg, WaveMakerConfig)
@@ -216,7 +219,7 @@ def test_a_wavemaker_table_selects_its_config_by_wave_and_defaults_to_regular():
     again = validate_case(json.loads(c.model_dump_json()))     # a checkpoint's stored case
     assert again.wavemaker == c.wavemaker
     for wm, msg in [({"wave": "wedge"}, "wavemaker: wave = 'wedge': Input should be 'solitary', "
-                     "'regular', 'file' or 'bichromatic'"),
+                     "'regular', 'file', 'bichromatic', 'irregular' or 'focused'"),
                     ({"height": 0.05}, "wavemaker: period: a regular wave needs a period"),
                     ({"wave": "solitary"}, "wavemaker: height: a solitary wave needs a height"),
                     ({"wave": "solitary", "height": 0.05, "period": 1.0}, "wavemaker.period: unknown key"),

@@ -9,6 +9,11 @@ for a piston or a flap, and gives the excursions that place the paddle and the n
 - ``wave = "solitary"`` - :class:`SolitaryPiston` (:mod:`.solitary`), the paper's Eq. 17-18.
 - ``wave = "regular"`` (the default) - :class:`RegularPaddle` (:mod:`.regular`), Biesel first
   order with a ramp, optionally Madsen's (1971) second-order correction (piston).
+- ``wave = "bichromatic"`` - :class:`BichromaticPaddle` (:mod:`.bichromatic`), two components.
+- ``wave = "irregular"`` - :class:`IrregularPaddle` (:mod:`.irregular`), a JONSWAP or
+  Pierson-Moskowitz sea of Hm0, Tp with random phases from a seed.
+- ``wave = "focused"`` - :class:`FocusedPaddle` (:mod:`.focused`), a NewWave group focused at
+  a given x and time.
 - ``wave = "file"`` - :class:`FilePaddle` (:mod:`.file`), a signal of time (s), displacement (m).
 - ``active_absorption = true`` - :class:`ActiveAbsorption` (:mod:`.absorption`) wraps the maker
   and absorbs waves coming back to the paddle.
@@ -31,12 +36,15 @@ follow from the registry.
 from .absorption import ActiveAbsorption
 from .base import G, PaddleSite, WaveMaker, WaveMakerConfig, ramp
 from .file import FileConfig, FilePaddle
+from .focused import FocusedConfig, FocusedPaddle
+from .irregular import IrregularConfig, IrregularPaddle
 from .placement import paddle_amplitude, paddle_site, paddle_x, validate_wavemaker
 from .regular import RegularConfig, RegularPaddle
 from .registry import DEFAULT_WAVE, REGISTRY, WAVEMAKER_CONFIG_UNION, make_wavemaker
 from .solitary import SolitaryConfig, SolitaryPiston
 
-__all__ = ["ActiveAbsorption", "DEFAULT_WAVE", "FileConfig", "FilePaddle", "G", "PaddleSite",
+__all__ = ["ActiveAbsorption", "DEFAULT_WAVE", "FileConfig", "FilePaddle", "FocusedConfig",
+           "FocusedPaddle", "G", "IrregularConfig", "IrregularPaddle", "PaddleSite",
            "REGISTRY", "RegularConfig", "RegularPaddle", "SolitaryConfig", "SolitaryPiston",
            "WAVEMAKER_CONFIG_UNION", "WaveMaker", "WaveMakerConfig", "make_wavemaker",
            "paddle_amplitude", "paddle_site", "paddle_x", "ramp", "validate_wavemaker"]

@@ -16,8 +16,9 @@ from ..motion import Motion
 
 G = 9.81
 
-WAVE_DESCRIPTION = ("solitary (Eq. 17-18), regular (Biesel, first or second order) or a paddle "
-                    "signal from 'file'")
+WAVE_DESCRIPTION = ("solitary (Eq. 17-18), regular (Biesel, first or second order), bichromatic, "
+                    "irregular (a JONSWAP or Pierson-Moskowitz sea), focused (a NewWave group) or "
+                    "a paddle signal from 'file'")
 HEIGHT_DESCRIPTION = "target wave height H (H0 for a solitary wave)"
 
 
@@ -43,8 +44,9 @@ class WaveMakerConfig(StrictModel):
     x: float | None = param(None, "m", "rest position of the paddle face; omitted: the smallest "
                             "multiple of the spacing that keeps the paddle inside the flume", ge=0)
     start_time: float = param(0.0, "s", "the paddle is at rest until this time", ge=0)
-    active_absorption: bool = param(False, "-", "absorb waves returning to the paddle (piston, regular "
-                                    "waves): U_c = sqrt(g/h) (eta_target - eta_measured)")
+    active_absorption: bool = param(False, "-", "absorb waves returning to the paddle (piston; regular, "
+                                    "bichromatic, irregular or focused waves): "
+                                    "U_c = sqrt(g/h) (eta_target - eta_measured)")
 
     #: whether :class:`~coastsph.wavemakers.absorption.ActiveAbsorption` can wrap this maker
     #: (it needs the maker's ``target_elevation``)
@@ -53,7 +55,8 @@ class WaveMakerConfig(StrictModel):
     @model_validator(mode="after")
     def _absorption(self):
         if self.active_absorption and not (self.absorbable and self.type == "piston"):
-            raise ValueError("active_absorption: only for a piston making regular waves")
+            raise ValueError("active_absorption: only for a piston making regular, bichromatic, "
+                             "irregular or focused waves")
         return self
 
     def check(self, depth: float, g: float) -> None:
@@ -61,10 +64,10 @@ class WaveMakerConfig(StrictModel):
         called by :func:`~coastsph.wavemakers.validate_wavemaker`.  Default: none."""
 
 
-def check_height(height: float | None, depth: float) -> None:
-    """``wavemaker.height`` must be below the water depth at the paddle."""
+def check_height(height: float | None, depth: float, key: str = "height") -> None:
+    """``wavemaker.<key>`` (a height, m) must be below the water depth at the paddle."""
     if height is not None and height >= depth:
-        raise ValueError(f"wavemaker.height = {height} m is not smaller than the water depth "
+        raise ValueError(f"wavemaker.{key} = {height} m is not smaller than the water depth "
                          f"at the paddle, {depth:.4g} m")
 
 

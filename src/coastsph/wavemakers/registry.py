@@ -14,6 +14,8 @@ from .bichromatic import BichromaticPaddle
 from ..config import DefaultTag
 from .base import PaddleSite, WaveMaker, WaveMakerConfig
 from .file import FilePaddle
+from .focused import FocusedPaddle
+from .irregular import IrregularPaddle
 from .regular import RegularPaddle
 from .solitary import SolitaryPiston
 
@@ -22,6 +24,8 @@ REGISTRY: dict[str, type[WaveMaker]] = {
     "regular": RegularPaddle,
     "file": FilePaddle,
     "bichromatic": BichromaticPaddle,
+    "irregular": IrregularPaddle,
+    "focused": FocusedPaddle,
 }
 
 #: the maker a ``[wavemaker]`` table without ``wave`` makes

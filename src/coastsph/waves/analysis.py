@@ -87,11 +87,12 @@ class Spectrum:
     S: np.ndarray    # m^2/Hz, one-sided
     Hm0: float       # 4 sqrt(m0), m
     Tp: float        # 1 / peak frequency, s
+    Tm10: float = math.nan   # spectral period Tm-1,0 = m-1 / m0 (EurOtop's), s
 
 
 def spectrum(t, eta, nperseg: int | None = None) -> Spectrum:
     """One-sided variance spectrum (Welch, Hann window, linear detrend) of a uniformly sampled
-    series; Hm0 = 4 sqrt(m0) and Tp = 1/f_peak."""
+    series; Hm0 = 4 sqrt(m0), Tp = 1/f_peak and Tm-1,0 = m-1 / m0 (moments over f > 0)."""
     from scipy.signal import welch
     t = np.asarray(t, float)
     dt = float(np.median(np.diff(t)))
@@ -101,7 +102,9 @@ def spectrum(t, eta, nperseg: int | None = None) -> Spectrum:
     df = f[1] - f[0] if f.size > 1 else 1.0
     m0 = float(np.sum(S[1:]) * df)
     k = int(np.argmax(S[1:])) + 1 if f.size > 1 else 0
-    return Spectrum(f, S, 4.0 * math.sqrt(max(m0, 0.0)), 1.0 / f[k] if f[k] > 0 else math.nan)
+    m_1 = float(np.sum(S[1:] / f[1:]) * df) if f.size > 1 else 0.0
+    return Spectrum(f, S, 4.0 * math.sqrt(max(m0, 0.0)), 1.0 / f[k] if f[k] > 0 else math.nan,
+                    m_1 / m0 if m0 > 0 else math.nan)
 
 
 @dataclass

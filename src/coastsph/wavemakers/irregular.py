@@ -1,0 +1,106 @@
+"""Irregular waves of a design sea state (``wave = "irregular"``): a JONSWAP or
+Pierson-Moskowitz spectrum of Hm0 and Tp cut into components of deterministic amplitude
+sqrt(2 S df) and random phases drawn from ``seed`` (the same seed, the same sea), each made at
+first order by its own transfer function (:mod:`.components`), with one ramp."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import ClassVar, Literal
+
+import numpy as np
+from pydantic import model_validator
+
+from ..config import param
+from ..waves.spectra import SPECTRA, components
+from ..waves.theory import wavelength
+from .base import WAVE_DESCRIPTION, PaddleSite, WaveMakerConfig, check_height
+from .components import ComponentPaddle
+
+
+class SeaStateConfig(WaveMakerConfig):
+    """The keys of a spectral sea state, shared by the irregular and focused makers."""
+
+    spectrum: Literal["jonswap", "pierson-moskowitz"] = param(
+        "jonswap", "-", "the sea state's spectrum (irregular, focused): JONSWAP or "
+        "Pierson-Moskowitz (JONSWAP with gamma = 1)")
+    hm0: float | None = param(None, "m", "significant wave height Hm0 = 4 sqrt(m0) of the sea "
+                              "state (irregular, focused)", gt=0)
+    tp: float | None = param(None, "s", "spectral peak period Tp (irregular, focused)", gt=0)
+    gamma: float = param(3.3, "-", "JONSWAP peak enhancement factor (irregular, focused)", ge=1,
+                         le=20)
+    f_min: float = param(0.5, "fp", "lowest component frequency, in units of the peak frequency "
+                         "1/Tp (irregular, focused)", gt=0)
+    f_max: float = param(3.0, "fp", "highest component frequency, in units of 1/Tp (irregular, "
+                         "focused)", gt=0)
+    components: int = param(200, "-", "number of wave components (irregular, focused); the "
+                            "signal repeats after components / ((f_max - f_min) / Tp) s",
+                            ge=1, le=5000)
+    ramp_periods: float = param(2.0, "Tp", "smooth start over this many peak periods "
+                                "(irregular, focused)", ge=0)
+
+    absorbable: ClassVar[bool] = True
+
+    @model_validator(mode="after")
+    def _needs_sea(self):
+        if self.hm0 is None:
+            raise ValueError(f"hm0: {self.wave} waves need the significant height Hm0")
+        if self.tp is None:
+            raise ValueError(f"tp: {self.wave} waves need the peak period Tp")
+        if self.f_max <= self.f_min:
+            raise ValueError(f"f_max = {self.f_max}: must exceed f_min = {self.f_min}")
+        return self
+
+    def check(self, depth: float, g: float) -> None:
+        check_height(self.hm0, depth, "hm0")
+        L = wavelength(self.tp, depth, g)
+        if self.hm0 / L > 0.142 * math.tanh(2 * math.pi * depth / L):
+            raise ValueError(f"wavemaker.hm0 = {self.hm0} m: steeper than the Miche limit for "
+                             f"Tp = {self.tp} s in h = {depth:.4g} m")
+
+
+class IrregularConfig(SeaStateConfig):
+    """``[wavemaker]`` with ``wave = "irregular"``: a random sea of the spectrum."""
+
+    wave: Literal["irregular"] = param("irregular", "-", WAVE_DESCRIPTION)
+    seed: int = param(1, "-", "seed of the random phases (irregular): the same seed makes the "
+                      "same sea", ge=0)
+
+
+@dataclass(kw_only=True)
+class IrregularPaddle(ComponentPaddle):
+    """Random-phase synthesis of the spectrum (:func:`coastsph.waves.spectra.components`):
+    phases uniform on [0, 2 pi) from ``numpy.random.default_rng(seed)``."""
+
+    spectrum: str = "jonswap"
+    hm0: float = 0.1
+    tp: float = 1.0
+    gamma: float = 3.3
+    f_min: float = 0.5
+    f_max: float = 3.0
+    n_components: int = 200
+    seed: int = 1
+
+    config = IrregularConfig
+
+    @classmethod
+    def from_config(cls, cfg: IrregularConfig, site: PaddleSite) -> "IrregularPaddle":
+        return cls(spectrum=cfg.spectrum, hm0=cfg.hm0, tp=cfg.tp, gamma=cfg.gamma,
+                   f_min=cfg.f_min, f_max=cfg.f_max, n_components=cfg.components, seed=cfg.seed,
+                   depth=site.depth, ramp_time=cfg.ramp_periods * cfg.tp, start=cfg.start_time,
+                   g=site.g, **site.rest(cfg.type))
+
+    def __post_init__(self):
+        fp = 1.0 / self.tp
+        self.freqs, self.amps, self.df = components(self.spectrum, self.hm0, self.tp, self.gamma,
+                                                    self.f_min * fp, self.f_max * fp,
+                                                    self.n_components)
+        self.phases = np.random.default_rng(self.seed).uniform(0.0, 2.0 * math.pi,
+                                                               self.n_components)
+        self._setup()
+
+    @property
+    def repeat_period(self) -> float:
+        """The signal repeats after 1/df (s)."""
+        return 1.0 / self.df

@@ -1,0 +1,82 @@
+"""EurOtop (2018) predictions: the equations at hand-computed points, their bands and ranges."""
+
+import math
+
+import numpy as np
+import pytest
+
+from coastsph.design import (breaker_parameter, discharge_uncertainty, overtopping_smooth_slope,
+                             overtopping_vertical_wall, runup_smooth_slope,
+                             vertical_wall_impulsive, wavelength_m10)
+from coastsph.waves import spectrum
+from coastsph.waves.spectra import components
+
+
+def test_breaker_parameter_by_hand():
+    # Hm0 = 1 m, Tm-1,0 = 5 s: L = 9.81 * 25 / (2 pi) = 39.03 m; slope 1:3 -> xi = 2.0825
+    assert wavelength_m10(5.0) == pytest.approx(39.0327, rel=1e-5)
+    assert breaker_parameter(1 / 3, 1.0, 5.0) == pytest.approx(2.0825, rel=1e-4)
+
+
+def test_smooth_slope_overtopping_by_hand_and_its_band():
+    p = overtopping_smooth_slope(1.0, 5.0, 2.0, 1 / 3)
+    # breaking branch 0.023 / sqrt(1/3) * 2.0825 * exp(-(5.4 / 2.0825)^1.3) = 0.002630;
+    # the maximum 0.09 exp(-3^1.3) = 0.001390 is smaller, times sqrt(g) = 0.004354 m^3/s/m
+    assert p.value == pytest.approx(0.001390 * math.sqrt(9.81), rel=2e-3)
+    assert p.low < p.value < p.high and p.high / p.low > 2.0
+    assert p.valid and p.unit == "m^3/s/m"
+    # a gentle slope: the breaking branch governs, xi = 0.694
+    g = overtopping_smooth_slope(1.0, 5.0, 2.0, 1 / 9)
+    xi = breaker_parameter(1 / 9, 1.0, 5.0)
+    q_hand = 0.023 / math.sqrt(1 / 9) * xi * math.exp(-(2.7 * 2.0 / xi) ** 1.3) * math.sqrt(9.81)
+    assert g.value == pytest.approx(q_hand, rel=1e-12)
+    assert not g.valid and "slope 1:9" in g.outside_validity[0]
+    # more freeboard, less water; a rough slope (gamma_f < 1), less still
+    qs = [overtopping_smooth_slope(1.0, 5.0, rc, 1 / 3).value for rc in (0.5, 1.0, 2.0, 3.0)]
+    assert np.all(np.diff(qs) < 0)
+    assert overtopping_smooth_slope(1.0, 5.0, 2.0, 1 / 3, gamma_f=0.5).value < p.value
+    with pytest.raises(ValueError, match="rc = -0.1"):
+        overtopping_smooth_slope(1.0, 5.0, -0.1, 1 / 3)
+    with pytest.raises(ValueError, match="hm0 = 0"):
+        overtopping_smooth_slope(0.0, 5.0, 1.0, 1 / 3)
+
+
+def test_vertical_wall_overtopping_by_hand():
+    p = overtopping_vertical_wall(1.0, 1.5)
+    assert p.value == pytest.approx(0.047 * math.exp(-(2.35 * 1.5) ** 1.3) * math.sqrt(9.81),
+                                    rel=1e-12)
+    assert p.low < p.value < p.high and p.valid
+    # shallow water at the wall: impulsive, flagged
+    assert vertical_wall_impulsive(1.0, 5.0, 2.0)            # 4 / 39.03 = 0.10 <= 0.23
+    assert not vertical_wall_impulsive(1.0, 5.0, 4.0)        # 16 / 39.03 = 0.41
+    q = overtopping_vertical_wall(1.0, 1.5, depth=2.0, tm10=5.0)
+    assert not q.valid and "impulsive" in q.outside_validity[0]
+
+
+def test_runup_by_hand_and_its_cap():
+    r = runup_smooth_slope(1.0, 5.0, 1 / 4)
+    xi = breaker_parameter(1 / 4, 1.0, 5.0)                  # 1.562
+    assert r.value == pytest.approx(1.65 * xi, rel=1e-12)
+    assert r.low < r.value < r.high
+    steep = runup_smooth_slope(1.0, 8.0, 1 / 1.5)           # xi = 5.4: the surging cap
+    xs = breaker_parameter(1 / 1.5, 1.0, 8.0)
+    assert steep.value == pytest.approx(4.0 - 1.5 / math.sqrt(xs), rel=1e-12)
+
+
+def test_discharge_uncertainty_of_a_record():
+    assert discharge_uncertainty([0.3, 0.4], 100.0) == pytest.approx(0.005)
+    assert discharge_uncertainty([], 50.0) == 0.0
+    with pytest.raises(ValueError, match="record_s"):
+        discharge_uncertainty([0.1], 0.0)
+
+
+def test_spectrum_gives_tm10_of_a_synthetic_sea():
+    f, a, df = components("jonswap", 0.1, 1.5, 3.3, 0.5 / 1.5, 3.0 / 1.5, 300)
+    rng = np.random.default_rng(3)
+    ph = rng.uniform(0, 2 * np.pi, f.size)
+    t = np.arange(0.0, 1.0 / df, 0.02)
+    eta = np.cos(np.outer(t, 2 * np.pi * f) + ph) @ a
+    sp = spectrum(t, eta, nperseg=t.size // 8)
+    tm10_exact = float(np.sum(a ** 2 / f) / np.sum(a ** 2))
+    assert sp.Tm10 == pytest.approx(tm10_exact, rel=0.03)
+    assert sp.Hm0 == pytest.approx(0.1, rel=0.03)
