@@ -80,3 +80,34 @@ def test_spectrum_gives_tm10_of_a_synthetic_sea():
     tm10_exact = float(np.sum(a ** 2 / f) / np.sum(a ** 2))
     assert sp.Tm10 == pytest.approx(tm10_exact, rel=0.03)
     assert sp.Hm0 == pytest.approx(0.1, rel=0.03)
+
+
+def test_goda_pressures_limits_and_integrals():
+    from coastsph.design.goda import goda_wall
+    from coastsph.waves import wavelength
+    # a plain wall on a flat approach: no a2 term, and the base pressure is the bed's
+    g = goda_wall(0.1, 1.5, 0.4, 0.2, rho=1000.0)
+    assert g.alpha2 == 0.0 and g.p3 == pytest.approx(g.p2)
+    L = wavelength(1.5, 0.4)
+    assert g.p2 == pytest.approx(g.p1 / math.cosh(2 * math.pi * 0.4 / L))
+    assert g.eta_star == pytest.approx(0.15) and g.p4 == 0.0       # the crest is above eta*
+    # the force and moment are the integrals of the pressure profile (trapezoids, numerically)
+    for crest in (0.05, 0.2):
+        w = goda_wall(0.1, 1.5, 0.4, crest, rho=1000.0)
+        y = np.linspace(0.0, 0.4 + min(crest, w.eta_star), 200001)   # height above the base
+        p = np.interp(y, [0.0, 0.4, 0.4 + min(crest, w.eta_star)], [w.p3, w.p1, w.p4])
+        def integral(v):
+            return float(np.sum(0.5 * (v[1:] + v[:-1]) * np.diff(y)))
+        assert w.force == pytest.approx(integral(p), rel=1e-6)
+        assert w.moment == pytest.approx(integral(p * y), rel=1e-6)
+    assert goda_wall(0.1, 1.5, 0.4, 0.05).p4 > 0.0 and goda_wall(0.1, 1.5, 0.4, 0.2).p4 == 0.0
+    # a1 runs from 1.1 in shallow water to 0.6 in deep water
+    assert goda_wall(0.1, 20.0, 0.4, 0.2).alpha1 == pytest.approx(1.1, abs=0.01)
+    assert goda_wall(0.1, 0.6, 5.0, 0.2).alpha1 == pytest.approx(0.6, abs=1e-6)
+    # a rubble mound (d < h) and a steeper approach (hb > h) add the a2 term: more pressure
+    m = goda_wall(0.1, 1.5, 0.4, 0.2, base_depth=0.3, mound_depth=0.25, depth_5h=0.5, rho=1000.0)
+    assert m.alpha2 > 0.0 and m.p1 > g.p1 and m.alpha3 > g.alpha3
+    with pytest.raises(ValueError, match="mound_depth"):
+        goda_wall(0.1, 1.5, 0.4, 0.2, base_depth=0.2, mound_depth=0.3)
+    with pytest.raises(ValueError, match="crest = -0.1"):
+        goda_wall(0.1, 1.5, 0.4, -0.1)

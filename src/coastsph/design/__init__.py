@@ -1,10 +1,12 @@
 """Design-manual predictions to set beside a simulation: EurOtop (2018) mean overtopping and
-run-up (:mod:`.eurotop`)."""
+run-up (:mod:`.eurotop`); Goda's (2000) wave pressures, force and moment on an upright wall
+(:mod:`.goda`)."""
 
 from .eurotop import (Prediction, breaker_parameter, discharge_uncertainty,
                       overtopping_smooth_slope, overtopping_vertical_wall, runup_smooth_slope,
                       vertical_wall_impulsive, wavelength_m10)
+from .goda import GodaLoad, goda_wall
 
-__all__ = ["Prediction", "breaker_parameter", "discharge_uncertainty", "overtopping_smooth_slope",
+__all__ = ["GodaLoad", "Prediction", "goda_wall", "breaker_parameter", "discharge_uncertainty", "overtopping_smooth_slope",
            "overtopping_vertical_wall", "runup_smooth_slope", "vertical_wall_impulsive",
            "wavelength_m10"]

@@ -18,8 +18,7 @@ from ..config import param
 from ..waves.spectra import expected_max_crest, newwave_amplitudes
 from ..waves.theory import wavenumber
 from .base import WAVE_DESCRIPTION, PaddleSite, check_height
-from .components import ComponentPaddle
-from .irregular import SeaStateConfig
+from .irregular import SeaStateConfig, SpectralPaddle
 
 
 class FocusedConfig(SeaStateConfig):
@@ -52,16 +51,10 @@ class FocusedConfig(SeaStateConfig):
 
 
 @dataclass(kw_only=True)
-class FocusedPaddle(ComponentPaddle):
+class FocusedPaddle(SpectralPaddle):
     """A NewWave group (:func:`coastsph.waves.spectra.newwave_amplitudes`) focused at
     (``focus_x``, ``focus_time``); ``x_face`` is the paddle's rest position."""
 
-    spectrum: str = "jonswap"
-    tp: float = 1.0
-    gamma: float = 3.3
-    f_min: float = 0.5
-    f_max: float = 3.0
-    n_components: int = 200
     crest: float = 0.05
     focus_x: float = 1.0
     focus_time: float = 10.0
@@ -70,17 +63,13 @@ class FocusedPaddle(ComponentPaddle):
 
     @classmethod
     def from_config(cls, cfg: FocusedConfig, site: PaddleSite) -> "FocusedPaddle":
-        return cls(spectrum=cfg.spectrum, tp=cfg.tp, gamma=cfg.gamma, f_min=cfg.f_min,
-                   f_max=cfg.f_max, n_components=cfg.components, crest=cfg.crest_amplitude(),
-                   focus_x=cfg.focus_x, focus_time=cfg.focus_time, depth=site.depth,
-                   ramp_time=cfg.ramp_periods * cfg.tp, start=cfg.start_time, g=site.g,
-                   **site.rest(cfg.type))
+        return cls(crest=cfg.crest_amplitude(), focus_x=cfg.focus_x, focus_time=cfg.focus_time,
+                   **cls.sea_kwargs(cfg, site))
 
     def __post_init__(self):
-        fp = 1.0 / self.tp
         self.freqs, self.amps, self.df = newwave_amplitudes(self.spectrum, self.crest, self.tp,
-                                                            self.gamma, self.f_min * fp,
-                                                            self.f_max * fp, self.n_components)
+                                                            self.gamma, *self.band,
+                                                            self.n_components)
         k = np.asarray(wavenumber(2.0 * np.pi * self.freqs, self.depth, self.g))
         t_f = self.focus_time - self.start
         self.phases = k * (self.focus_x - self.x_face) - 2.0 * np.pi * self.freqs * t_f

@@ -13,7 +13,7 @@ import numpy as np
 from pydantic import model_validator
 
 from ..config import param
-from ..waves.spectra import SPECTRA, components
+from ..waves.spectra import components
 from ..waves.theory import wavelength
 from .base import WAVE_DESCRIPTION, PaddleSite, WaveMakerConfig, check_height
 from .components import ComponentPaddle
@@ -69,33 +69,47 @@ class IrregularConfig(SeaStateConfig):
 
 
 @dataclass(kw_only=True)
-class IrregularPaddle(ComponentPaddle):
+class SpectralPaddle(ComponentPaddle):
+    """The spectrum's keys of a sea-state maker (irregular, focused)."""
+
+    spectrum: str = "jonswap"
+    tp: float = 1.0
+    gamma: float = 3.3
+    f_min: float = 0.5      # in units of 1/Tp
+    f_max: float = 3.0
+    n_components: int = 200
+
+    @staticmethod
+    def sea_kwargs(cfg: SeaStateConfig, site: PaddleSite) -> dict:
+        """The constructor arguments every sea-state maker takes from its table and site."""
+        return dict(spectrum=cfg.spectrum, tp=cfg.tp, gamma=cfg.gamma, f_min=cfg.f_min,
+                    f_max=cfg.f_max, n_components=cfg.components, depth=site.depth,
+                    ramp_time=cfg.ramp_periods * cfg.tp, start=cfg.start_time, g=site.g,
+                    **site.rest(cfg.type))
+
+    @property
+    def band(self) -> tuple[float, float]:
+        """The component band (Hz)."""
+        return self.f_min / self.tp, self.f_max / self.tp
+
+
+@dataclass(kw_only=True)
+class IrregularPaddle(SpectralPaddle):
     """Random-phase synthesis of the spectrum (:func:`coastsph.waves.spectra.components`):
     phases uniform on [0, 2 pi) from ``numpy.random.default_rng(seed)``."""
 
-    spectrum: str = "jonswap"
     hm0: float = 0.1
-    tp: float = 1.0
-    gamma: float = 3.3
-    f_min: float = 0.5
-    f_max: float = 3.0
-    n_components: int = 200
     seed: int = 1
 
     config = IrregularConfig
 
     @classmethod
     def from_config(cls, cfg: IrregularConfig, site: PaddleSite) -> "IrregularPaddle":
-        return cls(spectrum=cfg.spectrum, hm0=cfg.hm0, tp=cfg.tp, gamma=cfg.gamma,
-                   f_min=cfg.f_min, f_max=cfg.f_max, n_components=cfg.components, seed=cfg.seed,
-                   depth=site.depth, ramp_time=cfg.ramp_periods * cfg.tp, start=cfg.start_time,
-                   g=site.g, **site.rest(cfg.type))
+        return cls(hm0=cfg.hm0, seed=cfg.seed, **cls.sea_kwargs(cfg, site))
 
     def __post_init__(self):
-        fp = 1.0 / self.tp
         self.freqs, self.amps, self.df = components(self.spectrum, self.hm0, self.tp, self.gamma,
-                                                    self.f_min * fp, self.f_max * fp,
-                                                    self.n_components)
+                                                    *self.band, self.n_components)
         self.phases = np.random.default_rng(self.seed).uniform(0.0, 2.0 * math.pi,
                                                                self.n_components)
         self._setup()
