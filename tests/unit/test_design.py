@@ -111,3 +111,18 @@ def test_goda_pressures_limits_and_integrals():
         goda_wall(0.1, 1.5, 0.4, 0.2, base_depth=0.2, mound_depth=0.3)
     with pytest.raises(ValueError, match="crest = -0.1"):
         goda_wall(0.1, 1.5, 0.4, -0.1)
+
+
+def test_sea_state_statistics_of_a_synthetic_record():
+    from coastsph.waves import sea_state
+    f, a, df = components("jonswap", 0.1, 1.5, 3.3, 0.5 / 1.5, 3.0 / 1.5, 300)
+    ph = np.random.default_rng(11).uniform(0, 2 * np.pi, f.size)
+    t = np.arange(0.0, 1.0 / df, 0.02)
+    eta = np.cos(np.outer(t, 2 * np.pi * f) + ph) @ a
+    s = sea_state(t, eta, nperseg=t.size // 8)
+    assert s.Hm0 == pytest.approx(0.1, rel=0.03) and s.Tp == pytest.approx(1.5, rel=0.05)
+    # a narrow JONSWAP sea: H_1/3 a little below Hm0, H_max of ~120 waves about 1.6-2 H_1/3
+    assert 0.85 * s.Hm0 < s.H_third < 1.02 * s.Hm0
+    assert 1.3 * s.H_third < s.H_max < 2.2 * s.H_third
+    assert s.waves == pytest.approx(s.record_s / s.T_mean, abs=2)
+    assert s.record_s == pytest.approx(t[-1])

@@ -108,6 +108,32 @@ def spectrum(t, eta, nperseg: int | None = None) -> Spectrum:
 
 
 @dataclass
+class SeaState:
+    """The statistics of a sea-state record: spectral Hm0 (m), Tp and Tm-1,0 (s); from the zero
+    up-crossings H_1/3, H_max (m), the mean period (s) and the number of waves; the record
+    length (s)."""
+
+    Hm0: float
+    Tp: float
+    Tm10: float
+    H_third: float
+    H_max: float
+    T_mean: float
+    waves: int
+    record_s: float
+
+
+def sea_state(t, eta, nperseg: int | None = None) -> SeaState:
+    """:func:`spectrum` and :func:`zero_crossing` of one record, in the form a design report
+    quotes (the number of waves sets how far H_max and a mean discharge can be trusted)."""
+    sp = spectrum(t, eta, nperseg)
+    z = zero_crossing(t, eta)
+    t = np.asarray(t, float)
+    return SeaState(sp.Hm0, sp.Tp, sp.Tm10, z.H_third, z.H_max, z.T_mean, int(z.heights.size),
+                    float(t[-1] - t[0]) if t.size else 0.0)
+
+
+@dataclass
 class Separation:
     f: np.ndarray        # Hz, the frequencies resolved
     incident: np.ndarray  # complex amplitudes at x = xs[0] (m)
