@@ -207,13 +207,25 @@ class Stress(NamedTuple):
         return cls(*(np.zeros(n) for _ in range(4)))
 
 
+@njit(cache=True)
+def two_column_capacity(cell_start, ncx, ncz):
+    """The most particles in two adjacent cell columns (at least 1): the longest candidate list
+    a particle of a column sweep can have."""
+    cap = 1
+    for c in range(ncx):
+        c2 = min(c + 2, ncx)
+        cap = max(cap, cell_start[c2 * ncz] - cell_start[c * ncz])
+    return cap
+
+
 class CellList(NamedTuple):
     """Particles sorted by cell: cell c holds cell_start[c] .. cell_start[c + 1] - 1; cells are
     column-major (c = cx * ncz + cz) on the grid of origin (xmin, zmin) and side ``cell`` (m).
     ``zs``: each particle's z (m) at the sort, by which every column is ordered
     (:func:`coastsph.neighbours.sort_by_cell`); ``near``: 1 where fluid was stored in the
     particle's 3 x 3 cells at the sort (:func:`coastsph.neighbours.near_fluid`; a wall particle
-    with 0 is skipped).  No particle may have moved more than cell / 2 - h from where it was
+    with 0 is skipped); ``capacity``: the force pass's candidate scratch length
+    (:func:`two_column_capacity`).  No particle may have moved more than cell / 2 - h from where it was
     sorted (the model re-sorts before that)."""
 
     start: np.ndarray
@@ -224,17 +236,15 @@ class CellList(NamedTuple):
     ncz: int
     zs: np.ndarray
     near: np.ndarray
+    capacity: int
 
     @classmethod
-    def of(cls, cell_start, grid, zs, near) -> "CellList":
-        return cls(cell_start, float(grid.xmin), float(grid.zmin), float(grid.cell),
-                   int(grid.ncx), int(grid.ncz), zs, near)
-
-    @classmethod
-    def sorted(cls, cell_start, grid, zs, kind) -> "CellList":
+    def of(cls, cell_start, grid, zs, kind) -> "CellList":
         """The cell list of particles just sorted (``zs`` their z, ``kind`` their kinds)."""
-        return cls.of(cell_start, grid, zs, near_fluid(cell_start, kind, int(grid.ncx),
-                                                         int(grid.ncz), FLUID))
+        ncx, ncz = int(grid.ncx), int(grid.ncz)
+        return cls(cell_start, float(grid.xmin), float(grid.zmin), float(grid.cell), ncx, ncz,
+                   zs, near_fluid(cell_start, kind, ncx, ncz, FLUID),
+                   int(two_column_capacity(cell_start, ncx, ncz)))
 
 
 class Rates(NamedTuple):
@@ -307,17 +317,6 @@ def column_blocks(cell_start, ncx, ncz, nblocks, kind):
         k += 1
     bounds[k] = ncx
     return bounds[:k + 1]
-
-
-@njit(cache=True)
-def two_column_capacity(cell_start, ncx, ncz):
-    """The most particles in two adjacent cell columns (at least 1): the longest candidate list
-    a particle of a column sweep can have."""
-    cap = 1
-    for c in range(ncx):
-        c2 = min(c + 2, ncx)
-        cap = max(cap, cell_start[c2 * ncz] - cell_start[c * ncz])
-    return cap
 
 
 @dataclass(frozen=True)
@@ -637,7 +636,7 @@ def build_interaction(options: Options | None = None) -> Interaction:
                 nnut[a] = 0.0
         bounds = column_blocks(cells.start, cells.ncx, cells.ncz, N_BLOCKS, kind)
         nb = bounds.shape[0] - 1
-        cap = two_column_capacity(cells.start, cells.ncx, cells.ncz)
+        cap = cells.capacity
         # phase 1: each block sweeps its columns but the last; phase 2: the last columns
         for phase in range(2):
             for k in prange(nb):

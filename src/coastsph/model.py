@@ -247,7 +247,7 @@ class Model:
         """The cell lists of the sort just made (``sort_x``, ``sort_z`` and the state's order):
         ``cell_start``, and the force pass's :class:`CellList` with its dry-wall flags."""
         self.cell_start = cell_start
-        self.cells = CellList.sorted(cell_start, self.grid, self.sort_z, self.particles.kind)
+        self.cells = CellList.of(cell_start, self.grid, self.sort_z, self.particles.kind)
 
     def _stale(self, s: Particles) -> bool:
         """True if a particle of state ``s`` drifted more than SKIN h / 2 from where it was at

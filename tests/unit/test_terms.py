@@ -199,7 +199,7 @@ def _run(arrs, cs, grid, p, prm, opts, tau=None, zs=None):
     the positions were not moved since).  Returns every output."""
     x, z, u, w, rho, m, kind = arrs
     n = len(x)
-    cells = CellList.sorted(cs, grid, z if zs is None else zs, kind)
+    cells = CellList.of(cs, grid, z if zs is None else zs, kind)
     inter = build_interaction(opts)
     st = Stress.zeros(n) if tau is None else Stress(*(np.ascontiguousarray(a) for a in tau),
                                                     np.zeros(n))

@@ -74,7 +74,8 @@ def breaker_parameter(tan_alpha: float, hm0: float, tm10: float, g: float = G) -
     return tan_alpha / math.sqrt(hm0 / wavelength_m10(tm10, g))
 
 
-def _positive(**kw):
+def require_positive(**kw) -> None:
+    """A ValueError naming the first keyword that is not a positive finite number."""
     for k, v in kw.items():
         if not (v > 0 and math.isfinite(v)):
             raise ValueError(f"{k} = {v}: must be a positive number")
@@ -85,7 +86,7 @@ def overtopping_smooth_slope(hm0: float, tm10: float, rc: float, tan_alpha: floa
                              gamma_beta: float = 1.0, gamma_v: float = 1.0,
                              g: float = G) -> Prediction:
     """Mean overtopping discharge q (m^3/s per m) over a smooth slope, EurOtop Eq. 5.10-5.11."""
-    _positive(hm0=hm0, tm10=tm10, tan_alpha=tan_alpha)
+    require_positive(hm0=hm0, tm10=tm10, tan_alpha=tan_alpha)
     if rc < 0:
         raise ValueError(f"rc = {rc}: a negative freeboard (overflow) is outside Eq. 5.10")
     xi = breaker_parameter(tan_alpha, hm0, tm10, g)
@@ -114,7 +115,7 @@ def overtopping_vertical_wall(hm0: float, rc: float, g: float = G,
                               depth: float | None = None, tm10: float | None = None) -> Prediction:
     """Mean overtopping discharge q (m^3/s per m) at a plain vertical wall, non-impulsive
     conditions, EurOtop Eq. 7.1; with ``depth`` and ``tm10`` the impulsiveness is checked."""
-    _positive(hm0=hm0)
+    require_positive(hm0=hm0)
     if rc < 0:
         raise ValueError(f"rc = {rc}: a negative freeboard (overflow) is outside Eq. 7.1")
     scale = math.sqrt(g * hm0 ** 3)
@@ -142,7 +143,7 @@ def runup_smooth_slope(hm0: float, tm10: float, tan_alpha: float, gamma_b: float
                        g: float = G) -> Prediction:
     """Run-up level exceeded by 2 % of the incident waves, Ru2% (m above still water), on a
     smooth slope, EurOtop Eq. 5.1-5.2."""
-    _positive(hm0=hm0, tm10=tm10, tan_alpha=tan_alpha)
+    require_positive(hm0=hm0, tm10=tm10, tan_alpha=tan_alpha)
     xi = breaker_parameter(tan_alpha, hm0, tm10, g)
 
     def ru(c: float) -> float:

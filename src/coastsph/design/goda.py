@@ -35,6 +35,7 @@ import math
 from dataclasses import dataclass
 
 from ..waves.theory import wavelength
+from .eurotop import require_positive
 
 G = 9.81
 
@@ -65,9 +66,7 @@ def goda_wall(hmax: float, period: float, depth: float, crest: float,
     with crest ``crest`` hc (m above still water); ``base_depth`` h' and ``mound_depth`` d (m)
     default to h (a plain wall on the bed), ``depth_5h`` hb to h (a flat approach);
     ``beta_deg`` the angle of incidence from the wall's normal (deg)."""
-    for k, v in (("hmax", hmax), ("period", period), ("depth", depth)):
-        if not (v > 0 and math.isfinite(v)):
-            raise ValueError(f"{k} = {v}: must be a positive number")
+    require_positive(hmax=hmax, period=period, depth=depth)
     if crest < 0:
         raise ValueError(f"crest = {crest}: the crest must be at or above still water")
     hp = depth if base_depth is None else base_depth

@@ -54,12 +54,12 @@ def pierson_moskowitz(f, hm0: float, tp: float, fmin: float | None = None,
     return jonswap(f, hm0, tp, 1.0, fmin, fmax)
 
 
-def spectrum_of(name: str, f, hm0: float, tp: float, gamma: float = 3.3, fmin=None, fmax=None):
-    """``name`` (one of :data:`SPECTRA`) evaluated at ``f`` (Hz)."""
+def _shape(name: str, f, tp: float, gamma: float):
+    """The unscaled shape of spectrum ``name`` (one of :data:`SPECTRA`) at ``f`` (Hz)."""
     if name == "jonswap":
-        return jonswap(f, hm0, tp, gamma, fmin, fmax)
+        return _jonswap_shape(f, tp, gamma)
     if name == "pierson-moskowitz":
-        return pierson_moskowitz(f, hm0, tp, fmin, fmax)
+        return _jonswap_shape(f, tp, 1.0)
     raise ValueError(f"spectrum = {name!r}: Input should be " + " or ".join(repr(s) for s in SPECTRA))
 
 
@@ -78,9 +78,8 @@ def components(name: str, hm0: float, tp: float, gamma: float, fmin: float, fmax
     a_i = sqrt(2 S(f_i) df), with S scaled so that the components carry exactly
     m0 = sum a_i^2 / 2 = (hm0 / 4)^2: the band's Hm0 is the target's."""
     f, df = component_frequencies(fmin, fmax, n)
-    s = spectrum_of(name, f, hm0, tp, gamma, fmin, fmax)
-    m0 = float(np.sum(s) * df)
-    s = s * (hm0 / 4.0) ** 2 / m0
+    s = _shape(name, f, tp, gamma)
+    s = s * (hm0 / 4.0) ** 2 / float(np.sum(s) * df)
     return f, np.sqrt(2.0 * s * df), df
 
 
@@ -97,7 +96,7 @@ def newwave_amplitudes(name: str, crest: float, tp: float, gamma: float, fmin: f
     """(f_i (Hz), a_i (m), df (Hz)) of a NewWave group of crest ``crest`` (m): a_i proportional
     to S(f_i), summing to the crest."""
     f, df = component_frequencies(fmin, fmax, n)
-    s = spectrum_of(name, f, 1.0, tp, gamma, fmin, fmax)
+    s = _shape(name, f, tp, gamma)
     return f, crest * s / float(np.sum(s)), df
 
 
