@@ -118,14 +118,17 @@ def numerics(ph) -> str:
     if ph.density_filter != "none":
         every = (f"every {ph.filter_interval:g} s" if ph.filter_interval is not None
                  else f"every {ph.filter_every} steps")
-        parts.append(f"{ph.density_filter.upper()} filter {every}")
+        parts.append(f"{ph.density_filter.upper()} filter {every}"
+                     + (" (mean-preserving)" if ph.filter_mean_preserving else ""))
     if ph.density_diffusion > 0:
         parts.append(f"density diffusion {ph.density_diffusion:g}")
     parts.append(f"{ph.viscosity} viscosity" + (" + SPS" if ph.sps else ""))
     if ph.xsph_eps > 0:
-        parts.append(f"XSPH {ph.xsph_eps:g}")
+        parts.append(f"XSPH {ph.xsph_eps:g}" + (" (in continuity too)" if ph.xsph_continuity else ""))
+    if ph.boundary == "mdbc" and ph.wall_continuity != "mirrored":
+        parts.append(f"continuity with the {ph.wall_continuity}'s own velocity")
     if ph.shifting != "none":
-        parts.append(f"{ph.shifting} shifting")
+        parts.append(f"{ph.shifting} shifting" + (" (in continuity too)" if ph.shifting_continuity else ""))
     if ph.artificial_pressure > 0:
         parts.append(f"artificial pressure {ph.artificial_pressure:g}")
     return ", ".join(parts)

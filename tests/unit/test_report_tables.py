@@ -32,3 +32,19 @@ def test_no_table_without_overtopping_or_force():
     t = np.arange(0.0, 4.0, 0.01)
     ds = xr.Dataset({"eta": (("time",), np.zeros_like(t))}, coords={"time": t})
     assert _per_wave_table(ds, t, 0.0, 1.0, 2) == []
+
+
+def test_numerics_line_names_the_density_ties():
+    """A report's numerics line says which of the four density ties a run used."""
+    from coastsph.params import PhysicsParams
+    from coastsph.validate import numerics
+    plain = numerics(PhysicsParams(boundary="mdbc", shifting="fickian"))
+    assert "mean-preserving" not in plain and "in continuity" not in plain
+    assert "own velocity" not in plain
+    tied = numerics(PhysicsParams(boundary="mdbc", shifting="fickian", xsph_continuity=True,
+                                  filter_mean_preserving=True, wall_continuity="wall",
+                                  shifting_continuity=True))
+    assert "(mean-preserving)" in tied
+    assert "XSPH 0.5 (in continuity too)" in tied
+    assert "fickian shifting (in continuity too)" in tied
+    assert "continuity with the wall's own velocity" in tied
