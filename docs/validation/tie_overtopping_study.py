@@ -56,13 +56,12 @@ def measure(run: Path, until: float | None = None) -> dict:
     if until is not None:
         keep = t <= until + 1e-9
         t, vol, ru, eta, eta1 = t[keep], vol[keep], ru[keep], eta[keep], eta1[keep]
-    rec = t >= RECORD_START
     row = {"run": run.name, "t_end": float(t[-1])}
     for a, b in WINDOWS:
         if t[-1] >= b - 1e-6:
             m = (t >= a) & (t <= b)
             row[f"volume_to_{b:g}"] = float(vol[m][-1] - vol[m][0])
-    m = rec
+    m = t >= RECORD_START
     row["runup_max"] = float(np.nanmax(ru[m]))
     row["runup_q98"] = float(np.nanquantile(ru[m], 0.98))
     row["runup_q90"] = float(np.nanquantile(ru[m], 0.90))
