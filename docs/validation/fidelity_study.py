@@ -257,7 +257,7 @@ def run_dambreak(h: float, res: int) -> dict:
     case = load_case("dambreak", [f"physics.h_factor={h}", f"physics.boundary_layers={layers_for(h)}",
                                   f"physics.filter_interval={FILTER_INTERVAL}", "end_time=1.0",
                                   "output.probes={every=0.01}", "output.vtk={}",
-                                  "output.images={}", "output.checkpoint={}"])
+                                  "output.images={}", "output.checkpoint={}", *EXTRA_SETS])
     t0 = time.perf_counter()
     r = run_case(case)
     wall = time.perf_counter() - t0

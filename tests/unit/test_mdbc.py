@@ -115,6 +115,28 @@ def test_continuity_sees_the_mirrored_velocity_the_viscous_terms_the_slip(slip):
         assert np.allclose(uv[bed], 0.3) and np.allclose(wv[bed], 0.2)
 
 
+@pytest.mark.parametrize("choice, expected", [("mirrored", (0.3, 0.2)), ("wall", (0.0, 0.0)),
+                                              ("normal", (0.3, 0.0))])
+def test_wall_continuity_choices_on_a_uniform_flow(choice, expected):
+    # u = (0.3, -0.2) m/s over the bed: continuity sees the flow mirrored in the bed, the bed's
+    # own velocity (zero), or the bed's own across it and the flow's along it; the viscous terms
+    # keep the no-slip velocity whatever the choice
+    b = build(validate_case({**TANK, "physics": {"boundary": "mdbc",
+                                                 "wall_continuity": choice}}), settle=False)
+    m = b.model
+    p = m.particles
+    fl = p.kind == FLUID
+    p.u[fl] = 0.3
+    p.w[fl] = -0.2
+    m._sort(m.half)
+    p = m.particles
+    uc, wc, uv, wv = m.apply_mdbc(p)
+    bed = (p.kind != FLUID) & (p.z < 0) & (p.x > 0.1) & (p.x < 0.5)
+    assert bed.sum() > 30
+    assert np.allclose(uc[bed], expected[0]) and np.allclose(wc[bed], expected[1])
+    assert np.allclose(uv[bed], -0.3) and np.allclose(wv[bed], 0.2)
+
+
 def test_near_the_free_surface_the_ghost_is_not_extrapolated(tank):
     # a ghost whose support is cut by the free surface (fluid and wall together fill less than
     # 0.9 of it) takes the Shepard value: extrapolating a gradient from half a support set the
