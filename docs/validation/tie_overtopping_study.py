@@ -11,10 +11,6 @@ the structure: the overtopped volume, the run-up gauge's series, and the sea at 
     python docs/validation/tie_overtopping_study.py run [VARIANT ...] --out runs/tie_ot --end 25
     python docs/validation/tie_overtopping_study.py table RUN_DIR[=LABEL] ... [--until T] [--no-save]
 
-The variants ``normal`` and ``all_normal`` (the three other ties with it) try
-``physics.wall_continuity = "normal"``: the wall's own velocity across the wall, the mirrored
-flow's along it.
-
 ``run`` runs each variant as ``coastsph run eurotop_dike --end-time END --set ...`` into
 ``OUT/<variant>`` (one at a time: two Numba runs on two cores slow each other), then tables them.
 ``table`` reads finished (or running) run folders' probes.csv, prints one row per run, and
@@ -39,10 +35,7 @@ TIES = {
     "mp": "physics.filter_mean_preserving=true",
     "shiftc": "physics.shifting_continuity=true",
 }
-NORMAL = "physics.wall_continuity=normal"     # the wall's own velocity across the wall only
-VARIANTS = {"base": [], **{k: [v] for k, v in TIES.items()}, "all": list(TIES.values()),
-            "normal": [NORMAL],
-            "all_normal": [v for k, v in TIES.items() if k != "wall"] + [NORMAL]}
+VARIANTS = {"base": [], **{k: [v] for k, v in TIES.items()}, "all": list(TIES.values())}
 RECORD_START = 6.22     # s: the report's record start for this case (ramp + the group's travel)
 WINDOWS = ((RECORD_START, 20.0), (RECORD_START, 25.0), (RECORD_START, 50.0))
 

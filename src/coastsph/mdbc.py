@@ -65,18 +65,15 @@ FULL_SUPPORT = 0.9  # below this sum over fluid and wall the ghost is near the f
 
 @njit(parallel=True, cache=True, fastmath=True)
 def mdbc_update(x, z, u, w, rho, mass, kind, gx, gz, cell_start, xmin, zmin, cell, ncx, ncz,
-                h, rho0, slip, inside, ou, ow, vu, vw, wall_continuity=0):
+                h, rho0, slip, inside, ou, ow, vu, vw, wall_continuity=False):
     """Set rho of every boundary particle from its ghost node (see the module), and the
     velocities the force pass uses: ``ou, ow`` for continuity, ``vu, vw`` for the viscous
     terms (the particle's own for fluid; for walls see the module).  ``u, w`` themselves are
     not changed: for a wall particle they are its wall velocity, zero or its motion's.
-    ``slip``: 0 no-slip, 1 free-slip, 2 the wall's own velocity; ``wall_continuity``: 0 the
-    ghost velocity mirrored in the wall, 1 the wall's own velocity whatever ``slip`` is
-    (``physics.wall_continuity = "wall"``), so that a fluid particle's density keeps following
-    its kernel sum, fixed wall particles included (docs/validation/packing.md), 2 the wall's
-    own velocity along the wall's normal and the ghost's along the wall (``"normal"``): the
-    fluid's approach to the wall raises its density as under 1, its sliding past the wall does
-    not.  ``inside`` receives 1 where
+    ``slip``: 0 no-slip, 1 free-slip, 2 the wall's own velocity; ``wall_continuity``:
+    continuity sees the wall's own velocity whatever ``slip`` is (``physics.wall_continuity =
+    "wall"``), so that a fluid particle's density keeps following its kernel sum, fixed wall
+    particles included (docs/validation/packing.md).  ``inside`` receives 1 where
     the first-order system was used, 0.5 Shepard, 0 no fluid (a diagnostic)."""
     n = x.shape[0]
     inv = 1.0 / cell
@@ -166,12 +163,9 @@ def mdbc_update(x, z, u, w, rho, mass, kind, gx, gz, cell_start, xmin, zmin, cel
         else:
             vu[b] = ou[b]
             vw[b] = ow[b]
-        if wall_continuity == 1:
+        if wall_continuity:
             ou[b] = uw
             ow[b] = ww
-        elif wall_continuity == 2:
-            ou[b] = uw + du - dn * nx
-            ow[b] = ww + dw - dn * nz
 
 
 def ghost_offsets(points: np.ndarray, surface) -> np.ndarray:

@@ -350,7 +350,7 @@ class Model:
                     g.xmin, g.zmin, g.cell, g.ncx, g.ncz, self.h, ph.rho0,
                     {"no-slip": 0, "free-slip": 1, "wall": 2}[ph.wall_slip], self._mdbc_state,
                     self._mdbc_u, self._mdbc_w, self._mdbc_vu, self._mdbc_vw,
-                    {"mirrored": 0, "wall": 1, "normal": 2}[ph.wall_continuity])
+                    ph.wall_continuity == "wall")
         return self._mdbc_u, self._mdbc_w, self._mdbc_vu, self._mdbc_vw
 
     def apply_shifting(self, dt: float, prev=None) -> None:

@@ -86,14 +86,12 @@ class PhysicsParams(StrictModel):
         "u_ghost) or 'free-slip' (the ghost velocity mirrored in the wall; continuity sees that "
         "mirrored velocity in both), or 'wall': the wall's own velocity in every term, as "
         "DualSPHysics 5.0")
-    wall_continuity: Literal["mirrored", "wall", "normal"] = _f(
+    wall_continuity: Literal["mirrored", "wall"] = _f(
         "mirrored", "-", "mDBC: the wall velocity continuity sees: 'mirrored' the ghost "
         "velocity mirrored in the wall (English et al. 2022; the flow continued into the wall "
-        "without divergence), 'wall' the wall's own (zero, or the paddle's), so that the "
+        "without divergence), or 'wall' the wall's own (zero, or the paddle's), so that the "
         "fluid's density keeps following the kernel sum of its positions, wall particles "
-        "included, or 'normal' the wall's own across the wall and the ghost's along it, so that "
-        "continuity sees the fluid's approach to the wall as 'wall' does but not its sliding "
-        "past it (docs/validation/packing.md); the viscous terms keep physics.wall_slip's")
+        "included (docs/validation/packing.md); the viscous terms keep physics.wall_slip's")
     wall_guard: bool = _f(
         True, "-", "mDBC only: after each step put fluid that came within 0.1 dx of a wall "
         "surface (or went through it) back at 0.1 dx and remove its velocity into the wall "

@@ -115,12 +115,10 @@ def test_continuity_sees_the_mirrored_velocity_the_viscous_terms_the_slip(slip):
         assert np.allclose(uv[bed], 0.3) and np.allclose(wv[bed], 0.2)
 
 
-@pytest.mark.parametrize("choice, expected", [("mirrored", (0.3, 0.2)), ("wall", (0.0, 0.0)),
-                                              ("normal", (0.3, 0.0))])
+@pytest.mark.parametrize("choice, expected", [("mirrored", (0.3, 0.2)), ("wall", (0.0, 0.0))])
 def test_wall_continuity_choices_on_a_uniform_flow(choice, expected):
-    # u = (0.3, -0.2) m/s over the bed: continuity sees the flow mirrored in the bed, the bed's
-    # own velocity (zero), or the bed's own across it and the flow's along it; the viscous terms
-    # keep the no-slip velocity whatever the choice
+    # u = (0.3, -0.2) m/s over the bed: continuity sees the flow mirrored in the bed or the
+    # bed's own velocity (zero); the viscous terms keep the no-slip velocity whatever the choice
     b = build(validate_case({**TANK, "physics": {"boundary": "mdbc",
                                                  "wall_continuity": choice}}), settle=False)
     m = b.model

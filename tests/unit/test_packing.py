@@ -2,7 +2,7 @@
 (docs/validation/packing.md): continuity alone keeps their difference fixed, particle by particle;
 XSPH, the density filter, shifting and mDBC's mirrored wall velocity break that tie unless
 ``physics.xsph_continuity``, ``physics.filter_mean_preserving``, ``physics.shifting_continuity``
-and ``physics.wall_continuity = "wall"`` put it back (``"normal"`` most of the way)."""
+and ``physics.wall_continuity = "wall"`` put it back."""
 
 import numpy as np
 import pytest
@@ -57,20 +57,6 @@ def test_continuity_keeps_density_tied_to_thekernel_sum(dambreak_model, override
         assert d.max() < 0.05          # kg/m^3, over 150 steps of a collapsing column
     else:
         assert d.max() > 0.5           # kg/m^3
-
-
-def test_normal_wall_continuity_keeps_most_of_the_tie(dambreak_model):
-    """``physics.wall_continuity = "normal"`` (the wall's own velocity across the wall, the
-    mirrored flow's along it) sees the fluid's approach to the walls as the kernel sum does but
-    not its sliding past them: it keeps most of the tie, not all of it (on this dam break the
-    mean drift is a tenth and the rms a quarter of the mirrored velocity's)."""
-    base = ("end_time=0.05", 'physics.density_filter="none"', "physics.xsph_eps=0",
-            'physics.boundary="mdbc"', "physics.wall_guard=false")
-    mirrored = _offset_drift(dambreak_model(0.05, *base))
-    normal = _offset_drift(dambreak_model(0.05, *base, 'physics.wall_continuity="normal"'))
-    assert abs(normal.mean()) < 0.3 * abs(mirrored.mean())
-    assert np.sqrt(np.mean(normal ** 2)) < 0.5 * np.sqrt(np.mean(mirrored ** 2))
-    assert np.abs(normal).max() > 0.5          # kg/m^3: some particles are still untied
 
 
 DX = 0.01

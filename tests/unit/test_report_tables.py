@@ -48,6 +48,3 @@ def test_numerics_line_names_the_density_ties():
     assert "XSPH 0.5 (in continuity too)" in tied
     assert "fickian shifting (in continuity too)" in tied
     assert "continuity with the wall's own velocity" in tied
-    assert "across the wall" not in tied
-    normal = numerics(PhysicsParams(boundary="mdbc", wall_continuity="normal"))
-    assert "continuity with the wall's own velocity across the wall" in normal
