@@ -84,14 +84,10 @@ def test_settling_with_a_paddle_stays_finite():
     assert np.abs(p.u[p.kind == FLUID]).max() < 1.0
 
 
-@pytest.mark.parametrize("slip", ["no-slip", "free-slip", "wall"])
-def test_continuity_sees_the_mirrored_velocity_the_viscous_terms_the_slip(slip):
-    # a uniform flow u = (0.3, -0.2) m/s over the bed: continuity must see it mirrored in the
-    # bed (tangential kept, normal reversed: an impermeable wall, no spurious divergence); the
-    # viscous terms 2 u_wall - u_g under no-slip, the mirrored velocity under free-slip;
-    # 'wall' gives both the wall's own velocity (zero)
-    b = build(validate_case({**TANK, "physics": {"boundary": "mdbc", "wall_slip": slip}}),
-              settle=False)
+def _uniform_flow_over_the_bed(**physics):
+    """The tank under mDBC with ``physics``, its fluid moving at u = (0.3, -0.2) m/s: the
+    particles, the four velocities the force pass would use, and a mask of bed particles."""
+    b = build(validate_case({**TANK, "physics": {"boundary": "mdbc", **physics}}), settle=False)
     m = b.model
     p = m.particles
     fl = p.kind == FLUID
@@ -102,6 +98,16 @@ def test_continuity_sees_the_mirrored_velocity_the_viscous_terms_the_slip(slip):
     uc, wc, uv, wv = m.apply_mdbc(p)
     bed = (p.kind != FLUID) & (p.z < 0) & (p.x > 0.1) & (p.x < 0.5)
     assert bed.sum() > 30
+    return p, (uc, wc, uv, wv), bed
+
+
+@pytest.mark.parametrize("slip", ["no-slip", "free-slip", "wall"])
+def test_continuity_sees_the_mirrored_velocity_the_viscous_terms_the_slip(slip):
+    # a uniform flow over the bed: continuity must see it mirrored in the bed (tangential
+    # kept, normal reversed: an impermeable wall, no spurious divergence); the viscous terms
+    # 2 u_wall - u_g under no-slip, the mirrored velocity under free-slip; 'wall' gives both
+    # the wall's own velocity (zero)
+    p, (uc, wc, uv, wv), bed = _uniform_flow_over_the_bed(wall_slip=slip)
     fl = p.kind == FLUID
     assert np.all(uc[fl] == p.u[fl]) and np.all(uv[fl] == p.u[fl])
     if slip == "wall":
@@ -117,20 +123,9 @@ def test_continuity_sees_the_mirrored_velocity_the_viscous_terms_the_slip(slip):
 
 @pytest.mark.parametrize("choice, expected", [("mirrored", (0.3, 0.2)), ("wall", (0.0, 0.0))])
 def test_wall_continuity_choices_on_a_uniform_flow(choice, expected):
-    # u = (0.3, -0.2) m/s over the bed: continuity sees the flow mirrored in the bed or the
-    # bed's own velocity (zero); the viscous terms keep the no-slip velocity whatever the choice
-    b = build(validate_case({**TANK, "physics": {"boundary": "mdbc",
-                                                 "wall_continuity": choice}}), settle=False)
-    m = b.model
-    p = m.particles
-    fl = p.kind == FLUID
-    p.u[fl] = 0.3
-    p.w[fl] = -0.2
-    m._sort(m.half)
-    p = m.particles
-    uc, wc, uv, wv = m.apply_mdbc(p)
-    bed = (p.kind != FLUID) & (p.z < 0) & (p.x > 0.1) & (p.x < 0.5)
-    assert bed.sum() > 30
+    # continuity sees the flow mirrored in the bed or the bed's own velocity (zero); the
+    # viscous terms keep the no-slip velocity whatever the choice
+    _, (uc, wc, uv, wv), bed = _uniform_flow_over_the_bed(wall_continuity=choice)
     assert np.allclose(uc[bed], expected[0]) and np.allclose(wc[bed], expected[1])
     assert np.allclose(uv[bed], -0.3) and np.allclose(wv[bed], 0.2)
 
