@@ -47,9 +47,15 @@ G = 9.81
 EXTRA_SETS: list = []      # --set overrides applied to every case of a study (e.g. shifting)
 
 
+def _overrides(sets=()) -> tuple:
+    """The overrides of one run: its own, then the study's ``--set`` ones (every case of a
+    study, built from a dict or a built-in case, takes them from here)."""
+    return (*sets, *EXTRA_SETS)
+
+
 def _case(data: dict, sets=()):
     from coastsph.casefile import apply_override, validate_case
-    for s in (*sets, *EXTRA_SETS):
+    for s in _overrides(sets):
         apply_override(data, s)
     return validate_case(data)
 
@@ -254,10 +260,11 @@ def run_dambreak(h: float, res: int) -> dict:
     (s, m), unshifted and after the best release delay in [0, 0.1] s, as tests/physics/test_dambreak.py."""
     from coastsph import load_case
     from coastsph.runner import run_case
-    case = load_case("dambreak", [f"physics.h_factor={h}", f"physics.boundary_layers={layers_for(h)}",
-                                  f"physics.filter_interval={FILTER_INTERVAL}", "end_time=1.0",
-                                  "output.probes={every=0.01}", "output.vtk={}",
-                                  "output.images={}", "output.checkpoint={}", *EXTRA_SETS])
+    case = load_case("dambreak", _overrides([
+        f"physics.h_factor={h}", f"physics.boundary_layers={layers_for(h)}",
+        f"physics.filter_interval={FILTER_INTERVAL}", "end_time=1.0",
+        "output.probes={every=0.01}", "output.vtk={}", "output.images={}",
+        "output.checkpoint={}"]))
     t0 = time.perf_counter()
     r = run_case(case)
     wall = time.perf_counter() - t0
