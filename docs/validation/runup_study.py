@@ -20,15 +20,16 @@ the nonlinear shallow-water correction, 0.293 (cot beta)^(3/2) (H / d)^(9/4) on 
 side (about 4 % at H/d = 0.15 on 1:3); both are reported.  The law is inviscid: at laboratory
 scale friction on the slope lowers the run-up by some per cent, more for thin run-up tongues.
 
-The flume: the dike's still water (d = 0.3 m) and its 1:3 face (up to z = 0.52 m), a flat bed in
-front long enough for the exact solitary wave (``[initial_wave]``, the Fourier solution) to sit
-on it, its crest placed so that it is within 1e-3 H of still water at the toe and 2.5 m from
-the flume's left wall, and no paddle.  The run-up gauge is the one the dike's case uses (the
-highest fluid particle within 2.5 spacings of the slope, its top); a surface gauge 1.5 m in
-front of the crest's start gives the height that arrives (its largest elevation as the crest
-passes, before anything comes back from the slope), and one 0.5 m in front of the toe the
-largest elevation there (lifted by the reflection of the wave's leading face); one at the
-crest's start reads the height the particles represent at t = 0.  Each run writes one JSON line to docs/validation/fidelity_data/runup.jsonl.
+The flume: the dike's still water (d = 0.3 m) and its 1:3 face (up to z = 0.52 m), and in front
+a flat bed long enough for the exact solitary wave (``[initial_wave]``, the Fourier solution)
+to sit on it at t = 0: its crest 2.5 m from the flume's left wall, and the toe far enough
+ahead that the water there is within 1e-3 H of still.  No paddle.  The run-up gauge is the
+one the dike's case uses (the highest fluid particle within 2.5 spacings of the slope, its
+top).  Surface gauges: 1.5 m landward of the crest's start, the height that arrives (its
+largest elevation as the crest passes, before anything comes back from the slope); 0.5 m in
+front of the toe, the largest elevation there (lifted by the reflection of the wave's leading
+face); at the crest's start, the height the particles represent at t = 0.  Each run writes one
+JSON line to docs/validation/fidelity_data/runup.jsonl, with its run-up series.
 """
 
 from __future__ import annotations
