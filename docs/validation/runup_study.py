@@ -65,14 +65,29 @@ def breaking_limit(cot: float = COT) -> float:
     return 0.818 * cot ** (-10.0 / 9.0)
 
 
+def toe_x(ratio: float) -> float:
+    """The slope's toe (m): far enough ahead of the crest's start that the wave of H/d =
+    ``ratio`` is within 1e-3 H of still water there (``coastsph.initial_wave.extent``)."""
+    from coastsph.initial_wave import extent
+    return round(BACK + extent(ratio * DEPTH, DEPTH) + 0.05, 3)
+
+
+def celerity(ratio: float) -> float:
+    """The long-wave speed sqrt(g (d + H)) of the wave of H/d = ``ratio`` (m/s)."""
+    return math.sqrt(G * DEPTH * (1.0 + ratio))
+
+
+def series(r: dict) -> np.ndarray:
+    """A row's stored run-up series (m), NaN where no water touched the slope."""
+    return np.array([np.nan if v is None else v for v in r["series_R"]])
+
+
 def runup_case(spacing: float, ratio: float, sets=()):
     from coastsph.casefile import apply_override, validate_case
-    from coastsph.initial_wave import extent
     H = ratio * DEPTH
-    r = extent(H, DEPTH)
-    toe = round(BACK + r + 0.05, 3)
+    toe = toe_x(ratio)
     crest = toe + COT * TOP
-    c = math.sqrt(G * (DEPTH + H))
+    c = celerity(ratio)
     data = {"name": f"runup_r{ratio}_dx{spacing}", "spacing": spacing,
             "end_time": round((toe - BACK + COT * DEPTH) / c + 1.4, 2),
             "flume": {"length": round(crest + 0.3, 3), "height": TOP + 0.1},
@@ -148,10 +163,9 @@ def edge_before(r: dict) -> float:
     """The water's edge on the slope before the wave gets there: the run-up gauge's median over
     0.2-0.75 of the time the crest takes to the toe (m above the still level).  Under mDBC the
     edge climbs the face by itself in the first half second (docs/validation/runup.md)."""
-    c = math.sqrt(G * r["depth"] * (1.0 + r["ratio"]))
-    t_toe = (r["toe"] - BACK) / c if "toe" in r else 2.19
+    t_toe = (toe_x(r["ratio"]) - BACK) / celerity(r["ratio"])
     t = np.array(r["series_t"])
-    R = np.array([np.nan if v is None else v for v in r["series_R"]])
+    R = series(r)
     sel = (t > 0.2 * t_toe) & (t < 0.75 * t_toe)
     return float(np.nanmedian(R[sel]))
 
@@ -160,7 +174,7 @@ def smoothed_peak(r: dict, width: int = 5) -> float:
     """The largest run-up of the series' running median over ``width`` stored samples (0.08 s
     for 5): the water's tongue without the single particles that jump a spacing or two above
     it for a sample or two (m)."""
-    R = np.array([np.nan if v is None else v for v in r["series_R"]])
+    R = series(r)
     h = width // 2
     return float(np.nanmax([np.nanmedian(R[max(0, i - h):i + h + 1]) for i in range(R.size)]))
 
@@ -199,7 +213,7 @@ def figure(rows, png: Path, ratio: float = 0.15) -> None:
     fig, ax = plt.subplots(figsize=(7.5, 4.4))
     for r in sorted(rows, key=lambda r: (r["tag"], -r["spacing"])):
         t = np.array(r["series_t"])
-        R = np.array([np.nan if v is None else v for v in r["series_R"]]) / r["depth"]
+        R = series(r) / r["depth"]
         ax.plot(t, R, color=f"C{tags.index(r['tag'])}", ls=styles.get(r["spacing"], "-."),
                 lw=1.4, label=f"{r['tag']}, spacing {r['spacing']:.4g} m")
     ax.axhline(law(ratio)[1], color="k", lw=1.2)
