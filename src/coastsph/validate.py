@@ -126,7 +126,7 @@ def numerics(ph) -> str:
     if ph.xsph_eps > 0:
         parts.append(f"XSPH {ph.xsph_eps:g}" + (" (in continuity too)" if ph.xsph_continuity else ""))
     if ph.boundary == "mdbc" and ph.wall_continuity != "mirrored":
-        parts.append(f"continuity with the {ph.wall_continuity}'s own velocity")
+        parts.append("continuity with the wall's own velocity")
     if ph.shifting != "none":
         parts.append(f"{ph.shifting} shifting" + (" (in continuity too)" if ph.shifting_continuity else ""))
     if ph.artificial_pressure > 0:
