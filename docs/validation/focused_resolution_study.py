@@ -60,12 +60,12 @@ def measure(run: Path) -> dict:
     t = d["time_s"].to_numpy()
     ru = _col(d, "R_slope", "runup_m")
     vol = _col(d, "Q_crest", "overtopped_volume")
-    summary = json.loads((run / "summary.json").read_text()) if (run / "summary.json").exists() \
-        else {}
+    summary = json.loads((run / "summary.json").read_text())    # a finished run has one
     ot = design["overtopping"]
     row = {
         "run": run.name, "spacing": dx,
-        "filter_interval": case.get("physics", {}).get("filter_interval"), "hm0_per_dx": HM0 / dx, "rc_per_dx": RC / dx,
+        "filter_interval": case.get("physics", {}).get("filter_interval"),
+        "hm0_per_dx": HM0 / dx, "rc_per_dx": RC / dx,
         "t_end": float(t[-1]),
         **{f"{g}_crest": design["gauges"][g]["crest"] for g in ("S1", "T")},
         "T_crest_time": design["gauges"]["T"]["crest_time"],
@@ -80,8 +80,8 @@ def measure(run: Path) -> dict:
     return row
 
 
-KEYS = ["spacing", "filter_interval", "hm0_per_dx", "S1_crest", "T_crest", "T_crest_time", "volume", "events",
-        "largest_event", "largest_over_vmax", "runup_max", "wall_s"]
+KEYS = ["spacing", "filter_interval", "hm0_per_dx", "S1_crest", "T_crest", "T_crest_time",
+        "volume", "events", "largest_event", "largest_over_vmax", "runup_max", "wall_s"]
 
 
 def figure(runs: list[Path], path: Path = FIGURE) -> None:
