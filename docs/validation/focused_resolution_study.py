@@ -34,18 +34,13 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from study_io import append_rows      # (this folder: the scripts run from it)
+from study_io import append_rows, probe_column as _col   # (this folder: scripts run from it)
 
 OUT = Path(__file__).parent / "fidelity_data" / "focused_resolution.jsonl"
 FIGURE = Path(__file__).parent / "focused_resolution.png"
 END = 20.0              # s: after the group's overtopping (13.4-17 s at 0.025 m)
 FILTER_INTERVAL = 0.01  # s
 HM0, RC = 0.07, 0.08    # m: the case's target Hm0 and nominal freeboard
-
-
-def _col(d: pd.DataFrame, probe: str, quantity: str) -> np.ndarray:
-    name = next(c for c in d.columns if c.startswith(f"{probe}.{quantity}"))
-    return d[name].to_numpy()
 
 
 def measure(run: Path) -> dict:
@@ -91,13 +86,12 @@ def figure(runs: list[Path], path: Path = FIGURE) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(3, 1, figsize=(7.5, 7.5), sharex=True)
-    spacings = sorted({tomllib.loads((r / "case.toml").read_text())["spacing"] for r in runs},
-                      reverse=True)
+    cases = {run: tomllib.loads((run / "case.toml").read_text()) for run in runs}
+    spacings = sorted({c["spacing"] for c in cases.values()}, reverse=True)
     drawn: dict[float, int] = {}
-    for run in runs:
+    for run, case in cases.items():
         d = pd.read_csv(run / "probes.csv")
         t = d["time_s"].to_numpy()
-        case = tomllib.loads((run / "case.toml").read_text())
         dx = case["spacing"]
         fi = case.get("physics", {}).get("filter_interval")
         k = drawn.get(dx, 0)

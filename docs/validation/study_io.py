@@ -1,4 +1,5 @@
-"""What the study scripts of this folder share: appending their rows to a JSON-lines file."""
+"""What the study scripts of this folder share: appending their rows to a JSON-lines file, and
+reading one probe quantity from a run's probes.csv."""
 
 from __future__ import annotations
 
@@ -12,3 +13,10 @@ def append_rows(path: Path, rows) -> None:
     with path.open("a") as f:
         for r in rows:
             f.write(json.dumps(r) + "\n")
+
+
+def probe_column(d, probe: str, quantity: str):
+    """The column of a run's probes.csv (a DataFrame ``d``) for ``probe``'s ``quantity``, as an
+    array; the column's name also carries the unit (``Q_crest.overtopped_volume_m^3/m``)."""
+    name = next(c for c in d.columns if c.startswith(f"{probe}.{quantity}"))
+    return d[name].to_numpy()

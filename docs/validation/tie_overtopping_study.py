@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from study_io import append_rows      # (this folder: the scripts run from it)
+from study_io import append_rows, probe_column as _col   # (this folder: scripts run from it)
 
 OUT = Path(__file__).parent / "fidelity_data" / "tie_overtopping.jsonl"
 TIES = {
@@ -38,11 +38,6 @@ TIES = {
 VARIANTS = {"base": [], **{k: [v] for k, v in TIES.items()}, "all": list(TIES.values())}
 RECORD_START = 6.22     # s: the report's record start for this case (ramp + the group's travel)
 WINDOWS = ((RECORD_START, 20.0), (RECORD_START, 25.0), (RECORD_START, 50.0))
-
-
-def _col(d: pd.DataFrame, probe: str, quantity: str) -> np.ndarray:
-    name = next(c for c in d.columns if c.startswith(f"{probe}.{quantity}"))
-    return d[name].to_numpy()
 
 
 def measure(run: Path, until: float | None = None) -> dict:
