@@ -34,7 +34,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from study_io import append_rows, probe_column as _col   # (this folder: scripts run from it)
+from study_io import append_rows, design_report, probe_column as _col   # (this folder: scripts run from it)
 
 OUT = Path(__file__).parent / "fidelity_data" / "focused_resolution.jsonl"
 FIGURE = Path(__file__).parent / "focused_resolution.png"
@@ -45,10 +45,7 @@ HM0, RC = 0.07, 0.08    # m: the case's target Hm0 and nominal freeboard
 
 def measure(run: Path) -> dict:
     """One row: the spacing, the group at the gauges, its overtopping and run-up, the cost."""
-    report = run / "report"
-    subprocess.run(["coastsph", "report", str(run), "--out", str(report)], check=True,
-                   stdout=subprocess.DEVNULL)
-    design = json.loads((report / "design.json").read_text())
+    design = design_report(run, run / "report")
     case = tomllib.loads((run / "case.toml").read_text())
     dx = float(case["spacing"])
     d = pd.read_csv(run / "probes.csv")

@@ -20,3 +20,13 @@ def probe_column(d, probe: str, quantity: str):
     array; the column's name also carries the unit (``Q_crest.overtopped_volume_m^3/m``)."""
     name = next(c for c in d.columns if c.startswith(f"{probe}.{quantity}"))
     return d[name].to_numpy()
+
+
+def design_report(run: Path, out: Path, sets=(), unfinished: bool = False) -> dict:
+    """Write ``coastsph report RUN --out OUT`` (with ``--set`` each of ``sets``, and
+    ``--unfinished`` for a run stopped early) and return its design answers (design.json)."""
+    import subprocess
+    cmd = ["coastsph", "report", str(run), "--out", str(out)]
+    cmd += [x for s in sets for x in ("--set", s)] + (["--unfinished"] if unfinished else [])
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    return json.loads((Path(out) / "design.json").read_text())

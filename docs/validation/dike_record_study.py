@@ -1,0 +1,164 @@
+"""Does the dike's mean overtopping change with the spacing? The irregular record at two spacings.
+
+The built-in ``eurotop_dike`` (JONSWAP Hm0 = 0.07 m, Tp = 1.5 s on a smooth 1:3 dike, freeboard
+0.08 m) runs at Δ = 0.025 m, 2.8 particles per Hm0; its 150 s record gives q = 0.28 of
+EurOtop's. The focused group at half the spacing (focused_resolution_study.py) put 1.5 times the
+coarse mean over, but within one event's scatter. This study runs the irregular record itself
+at Δ = 0.0125 m, beside the same case at 0.025 m, and compares the design answers of the report
+(q and its sampling error, the overtopping events, R2%, the incident sea) on the record both
+have. At 0.0125 m the record costs about 190 s of wall time per simulated second on two cores,
+so it is run over several sessions: each ``run`` resumes from the newest checkpoint and stops
+itself, writing a checkpoint, after ``--for`` seconds of wall time.
+
+Every run is the case with ``--set spacing=DX`` and the density filter every 0.01 s of
+simulated time (``physics.filter_interval``; about the case's 30 steps at 0.025 m), so that
+halving Δ does not double how often the filter acts; VTK every 2 s, a checkpoint every 10 s.
+
+    python docs/validation/dike_record_study.py run DX --out runs/dike_res [--end 150] [--for S]
+    python docs/validation/dike_record_study.py table RUN_DIR [RUN_DIR ...] [--until T] [--no-save]
+
+``run`` starts ``OUT/d<DX>`` or, if it has a checkpoint, resumes it (one run at a time: two
+Numba runs on two cores slow each other). ``table`` writes each run's report on the record to
+``--until`` (default: the shortest run's end) into ``RUN/report_<T>``, prints one row per run,
+appends the rows to docs/validation/fidelity_data/dike_record_resolution.jsonl and draws the
+runs' toe, run-up and overtopped-volume series to dike_record_resolution.png.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import signal
+import subprocess
+import tomllib
+from pathlib import Path
+
+import pandas as pd
+
+from study_io import append_rows, design_report, probe_column as _col   # (scripts run from here)
+
+OUT = Path(__file__).parent / "fidelity_data" / "dike_record_resolution.jsonl"
+FIGURE = Path(__file__).parent / "dike_record_resolution.png"
+FILTER_INTERVAL = 0.01  # s
+HM0 = 0.07              # m: the case's target Hm0
+
+
+def run(dx: float, out: Path, end: float, wall: float | None) -> Path:
+    """Start or resume the case at spacing ``dx`` in ``out/d<dx>``; after ``wall`` s of wall time
+    send it SIGTERM (it stops after the step and writes a checkpoint)."""
+    folder = out / f"d{dx:g}"
+    if any((folder / "checkpoints").glob("*")):
+        cmd = ["coastsph", "run", "--resume", str(folder), "--set", f"end_time={end:g}"]
+    else:
+        cmd = ["coastsph", "run", "eurotop_dike", "--end-time", f"{end:g}",
+               "--set", f"spacing={dx:g}", "--set", f"physics.filter_interval={FILTER_INTERVAL:g}",
+               "--set", "output.vtk.every=2.0", "--set", "output.checkpoint.every=10.0",
+               "--out", str(folder)]
+    p = subprocess.Popen(cmd + ["--no-progress"])
+    try:
+        p.wait(timeout=wall)
+    except subprocess.TimeoutExpired:
+        p.send_signal(signal.SIGTERM)
+        p.wait()
+    return folder
+
+
+def measure(run: Path, until: float) -> dict:
+    """One row: the design answers of ``run``'s report on the record to ``until`` s."""
+    tag = f"report_{until:g}"
+    design = design_report(run, run / tag, sets=[f"design.end={until:g}"], unfinished=True)
+    case = tomllib.loads((run / "case.toml").read_text())
+    dx = float(case["spacing"])
+    summary = json.loads((run / "summary.json").read_text())
+    ot, ru, inc = design["overtopping"], design["runup"], design["incident"]
+    toe = design["gauges"]["T"]
+    q_ref = ot["eurotop_effective"]
+    return {
+        "run": run.name, "spacing": dx, "hm0_per_dx": HM0 / dx,
+        "filter_interval": case.get("physics", {}).get("filter_interval"),
+        "record_start": design["record_start_s"], "record_end": design["record_end_s"],
+        "waves": design["waves"],
+        "incident_hm0": inc["Hm0"], "incident_over_target": inc["Hm0_over_target"],
+        "toe_hm0": toe["Hm0"], "toe_tm10": toe["Tm10"],
+        "volume": ot["volume"], "events": ot["events"], "largest_event": ot["largest_event"],
+        "q": ot["q"], "q_se": ot["q_se"], "q_eurotop": q_ref,
+        "q_over_eurotop": ot["q"] / q_ref,
+        "R2": ru["R2"], "R2_over_eurotop": ru["R2"] / ru["eurotop"], "runup_max": ru["max"],
+        "F1_250": design.get("force", {}).get("F1_250"),
+        "wall_s": summary.get("wall_s"), "t_run": summary.get("time_s"),
+    }
+
+
+KEYS = ["spacing", "record_end", "waves", "incident_hm0", "incident_over_target", "toe_hm0",
+        "volume", "events", "largest_event", "q", "q_se", "q_over_eurotop", "R2",
+        "R2_over_eurotop", "runup_max", "wall_s"]
+
+
+def figure(runs: list[Path], until: float, path: Path = FIGURE) -> None:
+    """The toe gauge, the run-up gauge and the overtopped volume to ``until`` s, a colour per
+    spacing."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(3, 1, figsize=(9, 7.5), sharex=True)
+    for k, run in enumerate(runs):
+        case = tomllib.loads((run / "case.toml").read_text())
+        d = pd.read_csv(run / "probes.csv")
+        t = d["time_s"].to_numpy()
+        m = t <= until + 1e-9
+        for ax, (probe, q) in zip(axes, (("T", "eta"), ("R_slope", "runup_m"),
+                                         ("Q_crest", "overtopped_volume"))):
+            ax.plot(t[m], _col(d, probe, q)[m], color=f"C{k}", lw=0.9 if k == 0 else 0.7,
+                    label=f"\u0394 = {case['spacing']:g} m")
+    for ax, lab in zip(axes, ("toe gauge T: eta (m)", "run-up R_slope (m)",
+                              "overtopped volume (m$^3$/m)")):
+        ax.set_ylabel(lab)
+        ax.grid(alpha=0.3)
+    axes[1].axhline(0.08, color="k", lw=0.6, ls="--")
+    axes[0].legend(fontsize=8, loc="upper left")
+    axes[-1].set_xlim(0.0, until)
+    axes[-1].set_xlabel("t (s)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def table(runs: list[Path], until: float | None = None, save: bool = True) -> list[dict]:
+    if until is None:
+        until = min(float(pd.read_csv(r / "probes.csv")["time_s"].iloc[-1]) for r in runs)
+    rows = [measure(r, until) for r in runs]
+    print(f"record to {until:g} s")
+    print("| run | " + " | ".join(KEYS) + " |")
+    print("|---|" + "---|" * len(KEYS))
+    for r in rows:
+        cells = [f"{r[k]:.4g}" if isinstance(r.get(k), (int, float)) else str(r.get(k))
+                 for k in KEYS]
+        print(f"| {r['run']} | " + " | ".join(cells) + " |")
+    if save:
+        append_rows(OUT, [dict(r, study="dike_record_resolution") for r in rows])
+        figure(runs, until)
+    return rows
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    r = sub.add_parser("run")
+    r.add_argument("spacing", type=float)
+    r.add_argument("--out", type=Path, default=Path("runs/dike_res"))
+    r.add_argument("--end", type=float, default=150.0, help="end of the run (s)")
+    r.add_argument("--for", dest="wall", type=float, default=None,
+                   help="stop (with a checkpoint) after this many seconds of wall time")
+    tb = sub.add_parser("table")
+    tb.add_argument("runs", nargs="+", type=Path)
+    tb.add_argument("--until", type=float, default=None, help="end of the record compared (s)")
+    tb.add_argument("--no-save", action="store_true")
+    a = ap.parse_args()
+    if a.cmd == "table":
+        table(a.runs, a.until, save=not a.no_save)
+        return
+    run(a.spacing, a.out, a.end, a.wall)
+
+
+if __name__ == "__main__":
+    main()
