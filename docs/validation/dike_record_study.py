@@ -6,7 +6,7 @@ EurOtop's. The focused group at half the spacing (focused_resolution_study.py) p
 coarse mean over, but within one event's scatter. This study runs the irregular record itself
 at Δ = 0.0125 m, beside the same case at 0.025 m, and compares the design answers of the report
 (q and its sampling error, the overtopping events, R2%, the incident sea) on the record both
-have. At 0.0125 m the record costs about 190 s of wall time per simulated second on two cores,
+have, and the share of waves whose run-up reaches the crest beside EurOtop's Pov. At 0.0125 m the record costs about 190 s of wall time per simulated second on two cores,
 so it is run over several sessions: each ``run`` resumes from the newest checkpoint and stops
 itself, writing a checkpoint, after ``--for`` seconds of wall time.
 
@@ -35,12 +35,15 @@ from pathlib import Path
 
 import pandas as pd
 
+from coastsph.design import eurotop
+from coastsph.design.report import wave_peaks
 from study_io import append_rows, design_report, probe_column as _col   # (scripts run from here)
 
 OUT = Path(__file__).parent / "fidelity_data" / "dike_record_resolution.jsonl"
 FIGURE = Path(__file__).parent / "dike_record_resolution.png"
 FILTER_INTERVAL = 0.01  # s
 HM0 = 0.07              # m: the case's target Hm0
+RC = 0.08               # m: the case's nominal freeboard
 
 
 def run(dx: float, out: Path, end: float, wall: float | None) -> Path:
@@ -73,6 +76,14 @@ def measure(run: Path, until: float) -> dict:
     ot, ru, inc = design["overtopping"], design["runup"], design["incident"]
     toe = design["gauges"]["T"]
     q_ref = ot["eurotop_effective"]
+    # one run-up peak per wave (the report's R2% is capped at the crest over a short record):
+    # the share of waves whose tongue reaches the crest's seaward edge, beside EurOtop's Pov
+    d = pd.read_csv(run / "probes.csv")
+    t = d["time_s"].to_numpy()
+    m = (t >= design["record_start_s"] - 1e-9) & (t <= until + 1e-9)
+    peaks = wave_peaks(t[m], _col(d, "R_slope", "runup_m")[m])
+    p_ov = eurotop.overtopping_volumes(ot["eurotop"], inc["Hm0"], inc["Tm10"], RC, ru["eurotop"],
+                                       design["waves"]).p_ov
     return {
         "run": run.name, "spacing": dx, "hm0_per_dx": HM0 / dx,
         "filter_interval": case.get("physics", {}).get("filter_interval"),
@@ -84,6 +95,8 @@ def measure(run: Path, until: float) -> dict:
         "q": ot["q"], "q_se": ot["q_se"], "q_eurotop": q_ref,
         "q_over_eurotop": ot["q"] / q_ref,
         "R2": ru["R2"], "R2_over_eurotop": ru["R2"] / ru["eurotop"], "runup_max": ru["max"],
+        "runup_peaks": int(peaks.size), "crest_reached": int((peaks >= RC).sum()),
+        "crest_share": float((peaks >= RC).mean()) if peaks.size else None, "p_ov_eurotop": p_ov,
         "F1_250": design.get("force", {}).get("F1_250"),
         "wall_s": summary.get("wall_s"), "t_run": summary.get("time_s"),
     }
@@ -91,7 +104,7 @@ def measure(run: Path, until: float) -> dict:
 
 KEYS = ["spacing", "record_end", "waves", "incident_hm0", "incident_over_target", "toe_hm0",
         "volume", "events", "largest_event", "q", "q_se", "q_over_eurotop", "R2",
-        "R2_over_eurotop", "runup_max", "wall_s"]
+        "R2_over_eurotop", "runup_peaks", "crest_reached", "crest_share", "p_ov_eurotop", "wall_s"]
 
 
 def figure(runs: list[Path], until: float, path: Path = FIGURE) -> None:

@@ -2,7 +2,7 @@
 
 The built-in ``eurotop_dike`` runs at Δ = 0.025 m, about 2.5 particles per Hm0 (0.07 m) and
 3.2 per freeboard (0.08 m), where the fidelity study's regular-wave target asks for ten per
-wave height; its 150 s record at Δ = 0.0125 m would take about eight hours on two cores. The
+wave height; its 150 s record at Δ = 0.0125 m would take about five hours on two cores. The
 focused group (``eurotop_dike_focused``: the sea's NewWave crest of 1000 waves aimed at the toe
 at t = 14 s) puts its water over the crest in a few events at 13.4-17 s, so it can be run at
 finer spacings in an hour and compared without the sampling error of an irregular record.
