@@ -36,7 +36,7 @@ from pathlib import Path
 import pandas as pd
 
 from coastsph.design import eurotop
-from coastsph.design.report import wave_peaks
+from coastsph.design.report import up_crossings, wave_peaks
 from study_io import append_rows, design_report, probe_column as _col   # (scripts run from here)
 
 OUT = Path(__file__).parent / "fidelity_data" / "dike_record_resolution.jsonl"
@@ -136,6 +136,41 @@ def figure(runs: list[Path], until: float, path: Path = FIGURE) -> None:
     plt.close(fig)
 
 
+def crest(run: Path, start: float, until: float) -> list[dict]:
+    """What happens on the crest, for a run with more than one overtopping section (the case
+    file's ``Q_crest`` at the landward edge, and sections on the crest): per section, the net
+    volume landward of it over the record, and the gross volume that came past it, summed over
+    the waves (one window per zero up-crossing at the toe gauge: the rise of V from the window's
+    start to its largest value), and how many waves brought more than half a particle past."""
+    case = tomllib.loads((run / "case.toml").read_text())
+    dx = float(case["spacing"])
+    d = pd.read_csv(run / "probes.csv")
+    t = d["time_s"].to_numpy()
+    m = (t >= start - 1e-9) & (t <= until + 1e-9)
+    t = t[m]
+    edges = list(up_crossings(t, _col(d, "T", "eta")[m])) + [t[-1]]
+    rows = []
+    for p in case["probes"]:
+        if p["type"] != "overtopping":
+            continue
+        v = _col(d, p["name"], "overtopped_volume")[m]
+        rises = []
+        for a, b in zip(edges[:-1], edges[1:]):
+            w = (t >= a) & (t < b)
+            if w.sum() > 1:
+                rises.append(max(0.0, float(v[w].max() - v[w][0])))
+        rises = [r for r in rises if r > 0.5 * dx * dx]
+        rows.append({"run": run.name, "section": p["name"], "x": p["x"],
+                     "net": float(v[-1] - v[0]), "gross": float(sum(rises)),
+                     "waves_past": len(rises), "waves": len(edges) - 1})
+    print("| section | x (m) | net volume (m3/m) | gross past it (m3/m) | waves bringing water past | waves |")
+    print("|---|---|---|---|---|---|")
+    for r in sorted(rows, key=lambda r: r["x"]):
+        print(f"| {r['section']} | {r['x']:g} | {r['net']:.4g} | {r['gross']:.4g} | "
+              f"{r['waves_past']} | {r['waves']} |")
+    return rows
+
+
 def table(runs: list[Path], until: float | None = None, save: bool = True) -> list[dict]:
     if until is None:
         until = min(float(pd.read_csv(r / "probes.csv")["time_s"].iloc[-1]) for r in runs)
@@ -166,9 +201,17 @@ def main() -> None:
     tb.add_argument("runs", nargs="+", type=Path)
     tb.add_argument("--until", type=float, default=None, help="end of the record compared (s)")
     tb.add_argument("--no-save", action="store_true")
+    cr = sub.add_parser("crest")
+    cr.add_argument("run", type=Path)
+    cr.add_argument("--start", type=float, default=6.22, help="record start (s; the report's)")
+    cr.add_argument("--until", type=float, required=True)
     a = ap.parse_args()
     if a.cmd == "table":
         table(a.runs, a.until, save=not a.no_save)
+        return
+    if a.cmd == "crest":
+        rows = crest(a.run, a.start, a.until)
+        append_rows(OUT, [dict(r, study="dike_record_crest") for r in rows])
         return
     run(a.spacing, a.out, a.end, a.wall)
 
