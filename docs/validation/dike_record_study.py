@@ -37,7 +37,7 @@ import pandas as pd
 
 from coastsph.design import eurotop
 from coastsph.design.report import up_crossings, wave_peaks
-from study_io import append_rows, design_report, probe_column as _col   # (scripts run from here)
+from study_io import append_rows, design_report, print_rows, probe_column as _col   # (scripts run from here)
 
 OUT = Path(__file__).parent / "fidelity_data" / "dike_record_resolution.jsonl"
 FIGURE = Path(__file__).parent / "dike_record_resolution.png"
@@ -176,12 +176,7 @@ def table(runs: list[Path], until: float | None = None, save: bool = True) -> li
         until = min(float(pd.read_csv(r / "probes.csv")["time_s"].iloc[-1]) for r in runs)
     rows = [measure(r, until) for r in runs]
     print(f"record to {until:g} s")
-    print("| run | " + " | ".join(KEYS) + " |")
-    print("|---|" + "---|" * len(KEYS))
-    for r in rows:
-        cells = [f"{r[k]:.4g}" if isinstance(r.get(k), (int, float)) else str(r.get(k))
-                 for k in KEYS]
-        print(f"| {r['run']} | " + " | ".join(cells) + " |")
+    print_rows(rows, KEYS)
     if save:
         append_rows(OUT, [dict(r, study="dike_record_resolution") for r in rows])
         figure(runs, until)

@@ -34,7 +34,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from study_io import append_rows, design_report, probe_column as _col   # (this folder: scripts run from it)
+from study_io import append_rows, design_report, print_rows, probe_column as _col   # (this folder: scripts run from it)
 
 OUT = Path(__file__).parent / "fidelity_data" / "focused_resolution.jsonl"
 FIGURE = Path(__file__).parent / "focused_resolution.png"
@@ -114,12 +114,7 @@ def figure(runs: list[Path], path: Path = FIGURE) -> None:
 
 def table(runs: list[Path], save: bool = True) -> list[dict]:
     rows = [measure(r) for r in runs]
-    print("| run | " + " | ".join(KEYS) + " |")
-    print("|---|" + "---|" * len(KEYS))
-    for r in rows:
-        cells = [f"{r[k]:.4g}" if isinstance(r.get(k), (int, float)) else str(r.get(k))
-                 for k in KEYS]
-        print(f"| {r['run']} | " + " | ".join(cells) + " |")
+    print_rows(rows, KEYS)
     if save:
         append_rows(OUT, [dict(r, study="focused_resolution") for r in rows])
         figure(runs)

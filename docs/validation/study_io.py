@@ -30,3 +30,14 @@ def design_report(run: Path, out: Path, sets=(), unfinished: bool = False) -> di
     cmd += [x for s in sets for x in ("--set", s)] + (["--unfinished"] if unfinished else [])
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
     return json.loads((Path(out) / "design.json").read_text())
+
+
+def print_rows(rows, keys, label: str = "run") -> None:
+    """Print ``rows`` (dicts) as a markdown table of ``keys``, numbers to 4 figures, one row per
+    dict headed by its ``label`` entry."""
+    print(f"| {label} | " + " | ".join(keys) + " |")
+    print("|---|" + "---|" * len(keys))
+    for r in rows:
+        cells = [f"{r[k]:.4g}" if isinstance(r.get(k), (int, float)) else str(r.get(k))
+                 for k in keys]
+        print(f"| {r[label]} | " + " | ".join(cells) + " |")
