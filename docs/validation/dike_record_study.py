@@ -6,8 +6,9 @@ EurOtop's. The focused group at half the spacing (focused_resolution_study.py) p
 coarse mean over, but within one event's scatter. This study runs the irregular record itself
 at Δ = 0.0125 m, beside the same case at 0.025 m, and compares the design answers of the report
 (q and its sampling error, the overtopping events, R2%, the incident sea) on the record both
-have, and the share of waves whose run-up reaches the crest beside EurOtop's Pov. At 0.0125 m the record costs about 190 s of wall time per simulated second on two cores,
-so it is run over several sessions: each ``run`` resumes from the newest checkpoint and stops
+have, and the share of waves whose run-up reaches the crest beside EurOtop's Pov. At
+0.0125 m the record costs about 112 s of wall time per simulated second on two cores (measured
+over its first 56.5 s), so it is run over several sessions: each ``run`` resumes from the newest checkpoint and stops
 itself, writing a checkpoint, after ``--for`` seconds of wall time.
 
 Every run is the case with ``--set spacing=DX`` and the density filter every 0.01 s of
@@ -16,12 +17,15 @@ halving Δ does not double how often the filter acts; VTK every 2 s, a checkpoin
 
     python docs/validation/dike_record_study.py run DX --out runs/dike_res [--end 150] [--for S]
     python docs/validation/dike_record_study.py table RUN_DIR [RUN_DIR ...] [--until T] [--no-save]
+    python docs/validation/dike_record_study.py crest RUN_DIR --until T [--start S]
 
 ``run`` starts ``OUT/d<DX>`` or, if it has a checkpoint, resumes it (one run at a time: two
 Numba runs on two cores slow each other). ``table`` writes each run's report on the record to
 ``--until`` (default: the shortest run's end) into ``RUN/report_<T>``, prints one row per run,
 appends the rows to docs/validation/fidelity_data/dike_record_resolution.jsonl and draws the
-runs' toe, run-up and overtopped-volume series to dike_record_resolution.png.
+runs' toe, run-up and overtopped-volume series to dike_record_resolution.png. ``crest`` tables,
+for a run with overtopping sections on the crest (eurotop_dike_crest_sections.toml), the net
+and gross volume past each section, and appends those rows to the same file.
 """
 
 from __future__ import annotations
