@@ -15,16 +15,19 @@ Every run is the case with ``--set spacing=DX`` and the density filter every 0.0
 simulated time (``physics.filter_interval``; about the case's 30 steps at 0.025 m), so that
 halving Δ does not double how often the filter acts; VTK every 2 s, a checkpoint every 10 s.
 
-    python docs/validation/dike_record_study.py run DX --out runs/dike_res [--end 150] [--for S]
+    python docs/validation/dike_record_study.py run DX --out runs/dike_res [--end 150] [--for S] [--crest-sections]
     python docs/validation/dike_record_study.py table RUN_DIR [RUN_DIR ...] [--until T] [--no-save]
     python docs/validation/dike_record_study.py crest RUN_DIR --until T [--start S]
 
 ``run`` starts ``OUT/d<DX>`` or, if it has a checkpoint, resumes it (one run at a time: two
-Numba runs on two cores slow each other). ``table`` writes each run's report on the record to
+Numba runs on two cores slow each other); with ``--crest-sections`` it runs, in
+``OUT/d<DX>_crest``, the case with two more overtopping sections, at the crest's seaward edge
+and middle (probes are passive: at 0.025 m the run's probes and particles are bit for bit the
+case's, checked to 4 s). ``table`` writes each run's report on the record to
 ``--until`` (default: the shortest run's end) into ``RUN/report_<T>``, prints one row per run,
 appends the rows to docs/validation/fidelity_data/dike_record_resolution.jsonl and draws the
 runs' toe, run-up and overtopped-volume series to dike_record_resolution.png. ``crest`` tables,
-for a run with overtopping sections on the crest (eurotop_dike_crest_sections.toml), the net
+for a run with overtopping sections on the crest (``run --crest-sections``), the net
 and gross volume past each section, and appends those rows to the same file.
 """
 
@@ -41,7 +44,8 @@ import pandas as pd
 
 from coastsph.design import eurotop
 from coastsph.design.report import up_crossings, wave_peaks
-from study_io import append_rows, design_report, print_rows, probe_column as _col   # (scripts run from here)
+from study_io import (append_rows, design_report, print_rows, probe_column as _col,
+                      record_start)   # (scripts run from here)
 
 OUT = Path(__file__).parent / "fidelity_data" / "dike_record_resolution.jsonl"
 FIGURE = Path(__file__).parent / "dike_record_resolution.png"
@@ -50,14 +54,35 @@ HM0 = 0.07              # m: the case's target Hm0
 RC = 0.08               # m: the case's nominal freeboard
 
 
-def run(dx: float, out: Path, end: float, wall: float | None) -> Path:
-    """Start or resume the case at spacing ``dx`` in ``out/d<dx>``; after ``wall`` s of wall time
-    send it SIGTERM (it stops after the step and writes a checkpoint)."""
-    folder = out / f"d{dx:g}"
+CREST_SECTIONS = ({"type": "overtopping", "name": "Q_edge", "x": 5.35},   # the crest's seaward edge
+                  {"type": "overtopping", "name": "Q_mid", "x": 5.42})    # its middle (Q_crest: 5.49)
+
+
+def crest_case(out: Path) -> Path:
+    """The built-in case with the two ``CREST_SECTIONS`` after its ``Q_crest`` (probes are
+    passive: the run is bit for bit the case's), written to ``out/eurotop_dike_crest.toml``."""
+    import tomli_w
+    from coastsph.casefile import read_case_file
+    data, _ = read_case_file("eurotop_dike")
+    probes = data["probes"]
+    i = next(k for k, p in enumerate(probes) if p["name"] == "Q_crest")
+    data["probes"] = probes[: i + 1] + [dict(p) for p in CREST_SECTIONS] + probes[i + 1:]
+    path = out / "eurotop_dike_crest.toml"
+    out.mkdir(parents=True, exist_ok=True)
+    path.write_text(tomli_w.dumps(data))
+    return path
+
+
+def run(dx: float, out: Path, end: float, wall: float | None, sections: bool = False) -> Path:
+    """Start or resume the case at spacing ``dx`` in ``out/d<dx>`` (with ``sections``: the case
+    with the crest sections, in ``out/d<dx>_crest``); after ``wall`` s of wall time send it
+    SIGTERM (it stops after the step and writes a checkpoint)."""
+    folder = out / (f"d{dx:g}_crest" if sections else f"d{dx:g}")
     if any((folder / "checkpoints").glob("*")):
         cmd = ["coastsph", "run", "--resume", str(folder), "--set", f"end_time={end:g}"]
     else:
-        cmd = ["coastsph", "run", "eurotop_dike", "--end-time", f"{end:g}",
+        case = str(crest_case(out)) if sections else "eurotop_dike"
+        cmd = ["coastsph", "run", case, "--end-time", f"{end:g}",
                "--set", f"spacing={dx:g}", "--set", f"physics.filter_interval={FILTER_INTERVAL:g}",
                "--set", "output.vtk.every=2.0", "--set", "output.checkpoint.every=10.0",
                "--out", str(folder)]
@@ -140,16 +165,19 @@ def figure(runs: list[Path], until: float, path: Path = FIGURE) -> None:
     plt.close(fig)
 
 
-def crest(run: Path, start: float, until: float) -> list[dict]:
+def crest(run: Path, until: float, start: float | None = None) -> list[dict]:
     """What happens on the crest, for a run with more than one overtopping section (the case
     file's ``Q_crest`` at the landward edge, and sections on the crest): per section, the net
     volume landward of it over the record, and the gross volume that came past it, summed over
     the waves (one window per zero up-crossing at the toe gauge: the rise of V from the window's
-    start to its largest value), and how many waves brought more than half a particle past."""
+    start to its largest value), and how many waves brought more than half a particle past.
+    The record starts where the report's does, unless ``start`` is given."""
     case = tomllib.loads((run / "case.toml").read_text())
     dx = float(case["spacing"])
     d = pd.read_csv(run / "probes.csv")
     t = d["time_s"].to_numpy()
+    if start is None:
+        start = record_start(run, t)
     m = (t >= start - 1e-9) & (t <= until + 1e-9)
     t = t[m]
     edges = list(up_crossings(t, _col(d, "T", "eta")[m])) + [t[-1]]
@@ -196,23 +224,26 @@ def main() -> None:
     r.add_argument("--end", type=float, default=150.0, help="end of the run (s)")
     r.add_argument("--for", dest="wall", type=float, default=None,
                    help="stop (with a checkpoint) after this many seconds of wall time")
+    r.add_argument("--crest-sections", action="store_true",
+                   help="add overtopping sections at the crest's seaward edge and middle")
     tb = sub.add_parser("table")
     tb.add_argument("runs", nargs="+", type=Path)
     tb.add_argument("--until", type=float, default=None, help="end of the record compared (s)")
     tb.add_argument("--no-save", action="store_true")
     cr = sub.add_parser("crest")
     cr.add_argument("run", type=Path)
-    cr.add_argument("--start", type=float, default=6.22, help="record start (s; the report's)")
+    cr.add_argument("--start", type=float, default=None,
+                    help="record start (s; default: the report's)")
     cr.add_argument("--until", type=float, required=True)
     a = ap.parse_args()
     if a.cmd == "table":
         table(a.runs, a.until, save=not a.no_save)
         return
     if a.cmd == "crest":
-        rows = crest(a.run, a.start, a.until)
+        rows = crest(a.run, a.until, a.start)
         append_rows(OUT, [dict(r, study="dike_record_crest") for r in rows])
         return
-    run(a.spacing, a.out, a.end, a.wall)
+    run(a.spacing, a.out, a.end, a.wall, a.crest_sections)
 
 
 if __name__ == "__main__":

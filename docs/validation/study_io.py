@@ -1,5 +1,6 @@
-"""What the study scripts of this folder share: appending their rows to a JSON-lines file, and
-reading one probe quantity from a run's probes.csv."""
+"""What the study scripts of this folder share: appending their rows to a JSON-lines file,
+reading one probe quantity from a run's probes.csv, a run's record window, writing its report,
+and printing rows as a table."""
 
 from __future__ import annotations
 
@@ -20,6 +21,15 @@ def probe_column(d, probe: str, quantity: str):
     array; the column's name also carries the unit (``Q_crest.overtopped_volume_m^3/m``)."""
     name = next(c for c in d.columns if c.startswith(f"{probe}.{quantity}"))
     return d[name].to_numpy()
+
+
+def record_start(run: Path, t) -> float:
+    """The start (s) of the record the report analyses for ``run`` (its case.toml), given the
+    run's probe times ``t``: :func:`coastsph.design.report.record_window`, so that a study's
+    windows begin where the report's do (samples at ``t >= start - 1e-9``)."""
+    from coastsph.casefile import load_case
+    from coastsph.design.report import record_window
+    return record_window(load_case(Path(run) / "case.toml", trusted=True), t)[0]
 
 
 def design_report(run: Path, out: Path, sets=(), unfinished: bool = False) -> dict:

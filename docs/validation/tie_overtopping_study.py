@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from study_io import append_rows, probe_column as _col   # (this folder: scripts run from it)
+from study_io import append_rows, probe_column as _col, record_start   # (this folder: scripts run from it)
 
 OUT = Path(__file__).parent / "fidelity_data" / "tie_overtopping.jsonl"
 TIES = {
@@ -36,8 +36,7 @@ TIES = {
     "shiftc": "physics.shifting_continuity=true",
 }
 VARIANTS = {"base": [], **{k: [v] for k, v in TIES.items()}, "all": list(TIES.values())}
-RECORD_START = 6.22     # s: the report's record start for this case (ramp + the group's travel)
-WINDOWS = ((RECORD_START, 20.0), (RECORD_START, 25.0), (RECORD_START, 50.0))
+WINDOW_ENDS = (20.0, 25.0, 50.0)   # s: each window runs from the report's record start to these
 
 
 def measure(run: Path, until: float | None = None) -> dict:
@@ -51,12 +50,13 @@ def measure(run: Path, until: float | None = None) -> dict:
     if until is not None:
         keep = t <= until + 1e-9
         t, vol, ru, eta, eta1 = t[keep], vol[keep], ru[keep], eta[keep], eta1[keep]
-    row = {"run": run.name, "t_end": float(t[-1])}
-    for a, b in WINDOWS:
+    start = record_start(run, t)      # the report's (ramp + the group's travel: 6.22 s here)
+    row = {"run": run.name, "t_end": float(t[-1]), "record_start": start}
+    for b in WINDOW_ENDS:
         if t[-1] >= b - 1e-6:
-            m = (t >= a) & (t <= b)
+            m = (t >= start - 1e-9) & (t <= b)
             row[f"volume_to_{b:g}"] = float(vol[m][-1] - vol[m][0])
-    m = t >= RECORD_START
+    m = t >= start - 1e-9
     row["runup_max"] = float(np.nanmax(ru[m]))
     row["runup_q98"] = float(np.nanquantile(ru[m], 0.98))
     row["runup_q90"] = float(np.nanquantile(ru[m], 0.90))
