@@ -17,7 +17,7 @@ halving Δ does not double how often the filter acts; VTK every 2 s, a checkpoin
 
     python docs/validation/dike_record_study.py run DX --out runs/dike_res [--end 150] [--for S] [--crest-sections]
     python docs/validation/dike_record_study.py table RUN_DIR [RUN_DIR ...] [--until T] [--no-save]
-    python docs/validation/dike_record_study.py crest RUN_DIR --until T [--start S]
+    python docs/validation/dike_record_study.py crest RUN_DIR --until T [--start S] [--no-save]
 
 ``run`` starts ``OUT/d<DX>`` or, if it has a checkpoint, resumes it (one run at a time: two
 Numba runs on two cores slow each other); with ``--crest-sections`` it runs, in
@@ -235,13 +235,15 @@ def main() -> None:
     cr.add_argument("--start", type=float, default=None,
                     help="record start (s; default: the report's)")
     cr.add_argument("--until", type=float, required=True)
+    cr.add_argument("--no-save", action="store_true")
     a = ap.parse_args()
     if a.cmd == "table":
         table(a.runs, a.until, save=not a.no_save)
         return
     if a.cmd == "crest":
         rows = crest(a.run, a.until, a.start)
-        append_rows(OUT, [dict(r, study="dike_record_crest") for r in rows])
+        if not a.no_save:
+            append_rows(OUT, [dict(r, study="dike_record_crest") for r in rows])
         return
     run(a.spacing, a.out, a.end, a.wall, a.crest_sections)
 
