@@ -7,8 +7,8 @@ coarse mean over, but within one event's scatter. This study runs the irregular 
 at Δ = 0.0125 m, beside the same case at 0.025 m, and compares the design answers of the report
 (q and its sampling error, the overtopping events, R2%, the incident sea) on the record both
 have, and the share of waves whose run-up reaches the crest beside EurOtop's Pov. At
-0.0125 m the record costs about 112 s of wall time per simulated second on two cores (measured
-over its first 56.5 s), so it is run over several sessions: each ``run`` resumes from the newest checkpoint and stops
+0.0125 m the record costs 112-126 s of wall time per simulated second on two cores (measured
+over its first 56.5 s on two machines), so it is meant to be run over several sessions: each ``run`` resumes from the newest checkpoint and stops
 itself, writing a checkpoint, after ``--for`` seconds of wall time.
 
 Every run is the case with ``--set spacing=DX`` and the density filter every 0.01 s of
@@ -170,8 +170,9 @@ def crest(run: Path, until: float, start: float | None = None) -> list[dict]:
     file's ``Q_crest`` at the landward edge, and sections on the crest): per section, the net
     volume landward of it over the record, and the gross volume that came past it, summed over
     the waves (one window per zero up-crossing at the toe gauge: the rise of V from the window's
-    start to its largest value), and how many waves brought more than half a particle past.
-    The record starts where the report's does, unless ``start`` is given."""
+    start to its largest value), and how many waves brought more than half a particle past
+    (x in m, volumes in m³ per m). The record starts where the report's does, unless ``start``
+    is given."""
     case = tomllib.loads((run / "case.toml").read_text())
     dx = float(case["spacing"])
     d = pd.read_csv(run / "probes.csv")
@@ -195,11 +196,8 @@ def crest(run: Path, until: float, start: float | None = None) -> list[dict]:
         rows.append({"run": run.name, "section": p["name"], "x": p["x"],
                      "net": float(v[-1] - v[0]), "gross": float(sum(rises)),
                      "waves_past": len(rises), "waves": len(edges) - 1})
-    print("| section | x (m) | net volume (m3/m) | gross past it (m3/m) | waves bringing water past | waves |")
-    print("|---|---|---|---|---|---|")
-    for r in sorted(rows, key=lambda r: r["x"]):
-        print(f"| {r['section']} | {r['x']:g} | {r['net']:.4g} | {r['gross']:.4g} | "
-              f"{r['waves_past']} | {r['waves']} |")
+    print_rows(sorted(rows, key=lambda r: r["x"]), ["x", "net", "gross", "waves_past", "waves"],
+               label="section")
     return rows
 
 
