@@ -29,7 +29,7 @@ def main(argv=None) -> int:
     import numpy as np
     from numba import njit
     import throughput as tp
-    from coastsph.particles import FLUID
+    from coastsph.sph.particles import FLUID
 
     @njit(cache=False)
     def bare_walk(x, z, cs, ncx, ncz, r2max):

@@ -28,8 +28,8 @@ def main(argv=None) -> int:
     import numpy as np
     from numba import njit
     import throughput as tp
-    from coastsph.neighbours import neighbour_lists
-    from coastsph.particles import FLUID
+    from coastsph.sph.neighbours import neighbour_lists
+    from coastsph.sph.particles import FLUID
 
     @njit(cache=False)
     def pair_terms(x, z, u, w, kind, off, idx, h, eta2):

@@ -63,7 +63,7 @@ def _case(dx: float, lagged: bool):
 
 def spacing_for(n_target: int, lagged: bool) -> float:
     """Spacing giving about n_target particles (fluid plus walls) for the dam-break geometry."""
-    from coastsph.geometry import FlumeGeometry
+    from coastsph.case.geometry import FlumeGeometry
     dx = math.sqrt(2.0 / n_target)
     for _ in range(4):
         geo = FlumeGeometry.from_case(_case(dx, lagged))
@@ -76,7 +76,7 @@ START_AT: list[float] = []   # --start-at: wall-clock time (time.time()) to star
 
 
 def run_one(n_target: int, steps: int, warmup: int, lagged: bool) -> dict:
-    from coastsph import build
+    from coastsph.case import build
     dx = spacing_for(n_target, lagged)
     rss0 = _rss_bytes()
     model = build(_case(dx, lagged), check=False).model
@@ -102,7 +102,7 @@ def run_one(n_target: int, steps: int, warmup: int, lagged: bool) -> dict:
 def fresh_model(case):
     """A freshly built model of ``case`` whose loops are compiled: a 5-step warm-up on a copy
     first, so that compilation stays out of the timing."""
-    from coastsph import build
+    from coastsph.case import build
     warm = build(case, check=False).model
     for _ in range(5):
         warm.step(warm.stable_dt())

@@ -29,8 +29,8 @@ def main(argv=None) -> int:
     import numba
     import numpy as np
     import throughput as tp
-    from coastsph.neighbours import neighbour_lists
-    from coastsph.particles import FLUID
+    from coastsph.sph.neighbours import neighbour_lists
+    from coastsph.sph.particles import FLUID
     if a.threads:
         numba.set_num_threads(a.threads)
     tp.NUMERICS[:] = ["default" if a.default_numerics else "fixed"]

@@ -19,7 +19,8 @@ import copy
 
 import pytest
 
-from coastsph import build, load_case
+from coastsph.case import build
+from coastsph import load_case
 
 
 def _key(spacing, overrides):

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from coastsph import load_case
-from coastsph.runner import run_case
+from coastsph.app.runner import run_case
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "tests" / "data" / "dam_break"

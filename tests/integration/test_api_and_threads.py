@@ -8,14 +8,15 @@ import textwrap
 import numpy as np
 import pytest
 
-from coastsph import Simulation, build, load_case
-from coastsph.errors import BlowUpError
-from coastsph.geometry import fluid_block, piston, tank
-from coastsph.model import Domain, Model
-from coastsph.motion import constant_velocity, sinusoidal_piston
-from coastsph.params import PhysicsParams
-from coastsph.particles import FLUID, MOVING
-from coastsph.schedules import IterationInterval, SpecifiedTimes, TimeInterval
+from coastsph import Simulation, load_case
+from coastsph.case import build
+from coastsph.simulation.loop import BlowUpError
+from coastsph.case.geometry import fluid_block, piston, tank
+from coastsph.sph.model import Domain, Model
+from coastsph.sph.motion import constant_velocity, sinusoidal_piston
+from coastsph.sph.settings import PhysicsParams
+from coastsph.sph.particles import FLUID, MOVING
+from coastsph.simulation.schedules import IterationInterval, SpecifiedTimes, TimeInterval
 
 
 def test_api_few_lines():

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 import xarray as xr
 
-CMD = [sys.executable, "-m", "coastsph.cli"]
+CMD = [sys.executable, "-m", "coastsph"]
 CASES = Path(__file__).parents[1] / "data" / "cases"
 
 

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from coastsph import Simulation, load_case
-from coastsph.errors import BlowUpError
-from coastsph.particles import FLUID
+from coastsph.simulation.loop import BlowUpError
+from coastsph.sph.particles import FLUID
 
 
 def test_escaping_fluid_is_removed_and_counted(dambreak_model):
@@ -73,7 +73,7 @@ def test_more_removals_than_the_limit_are_a_blow_up(expanded):
 
 def test_case_key_turns_removal_on_in_a_run_and_it_is_logged(tmp_path, dambreak_built):
     import json
-    from coastsph.runner import run_case
+    from coastsph.app.runner import run_case
     built = dambreak_built(0.05, "end_time=0.01", "time.remove_density_outside=[700.0, 1300.0]")
     case, m, i = _expand_one(built.case, built.model)
     run_case(case, tmp_path / "run", built=built, vtk=False)

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-CMD = [sys.executable, "-m", "coastsph.cli"]
+CMD = [sys.executable, "-m", "coastsph"]
 ARGS = ["dambreak", "--dx", "0.05", "--end-time", "0.5", "--set", "output.checkpoint.every=0.04",
         "--set", "output.vtk.every=0.1", "--set", "output.images={}", "--no-progress"]
 
@@ -161,8 +161,8 @@ def test_disk_full_is_a_clear_error_and_keeps_the_last_checkpoint(tmp_path, monk
     checkpoints written before are intact and a resume (with space again) continues."""
     import errno
     from typer.testing import CliRunner
-    from coastsph import checkpoint
-    from coastsph.cli import app
+    from coastsph.output import checkpoint
+    from coastsph.app.cli import app
     real = checkpoint.write
     calls = {"n": 0}
 
@@ -194,7 +194,7 @@ def test_blow_up_stops_with_one_line_and_keeps_checkpoint_and_state_before(tmp_p
     assert r.returncode == 3, r.stderr
     line = r.stderr.strip()
     assert len(line.splitlines()) == 1 and "numerical blow-up at step" in line and "particle" in line
-    from coastsph import checkpoint
+    from coastsph.output import checkpoint
     ck = sorted((out / "checkpoints").glob("ckpt_*.npz"))
     assert ck and checkpoint.read(ck[0])
     assert (out / "vtk" / "before_blowup_00000.vtu").is_file()
@@ -205,7 +205,7 @@ def test_resume_may_turn_on_density_removal_but_not_change_the_physics(tmp_path)
     """The density-removal guard (time.remove_density_outside) may be set on a resumed run; it
     is written to case.toml and run.log.  Any other key is a one-line error."""
     from typer.testing import CliRunner
-    from coastsph.cli import app
+    from coastsph.app.cli import app
     out = tmp_path / "guard"
     r = CliRunner().invoke(app, ["run", *ARGS, "--set", "end_time=0.1", "--out", str(out)])
     assert r.exit_code == 0, r.output
@@ -222,7 +222,7 @@ def test_resume_may_turn_on_density_removal_but_not_change_the_physics(tmp_path)
     assert "fluid outside (700.0, 1300.0) kg/m^3 removed" in log
     # the wall time carries over the resume: the checkpoint holds the loop's time so far
     import json
-    from coastsph import checkpoint
+    from coastsph.output import checkpoint
     first = checkpoint.read(sorted((out / "checkpoints").glob("ckpt_*.npz"))[0])["scalars"][2]
     summary = json.loads((out / "summary.json").read_text())
     assert 0 < first and summary["wall_s"] > summary["wall_s_this_session"] > 0

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from coastsph.errors import ConfigError
-from coastsph.sweep import members, parse_vary
+from coastsph.config.errors import ConfigError
+from coastsph.app.sweep import members, parse_vary
 
-CMD = [sys.executable, "-m", "coastsph.cli"]
+CMD = [sys.executable, "-m", "coastsph"]
 
 
 def test_vary_ranges_lists_and_product():

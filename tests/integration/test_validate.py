@@ -3,7 +3,7 @@
 import subprocess
 import sys
 
-CMD = [sys.executable, "-m", "coastsph.cli"]
+CMD = [sys.executable, "-m", "coastsph"]
 
 
 def test_validate_dambreak_writes_a_report_and_reuses_the_run(tmp_path):
@@ -54,8 +54,9 @@ def test_validate_unfinished_reports_a_blown_up_run_as_far_as_it_got(tmp_path):
 
 
 def test_every_builtin_case_builds_and_runs_a_few_steps():
-    from coastsph import Simulation, build, load_case
-    from coastsph.casefile import builtin_cases
+    from coastsph import Simulation, load_case
+    from coastsph.case import build
+    from coastsph.case.load import builtin_cases
     for name in builtin_cases():
         c = load_case(name, ["spacing=0.04" if name != "dambreak" else "spacing=0.1"])
         b = build(c, settle=False)
@@ -67,8 +68,8 @@ def test_every_builtin_case_builds_and_runs_a_few_steps():
 def test_clock_alignment_by_crest_and_by_phase(tmp_path):
     import numpy as np
     import xarray as xr
-    from coastsph.casefile import validate_case
-    from coastsph.validate import clock_shift
+    from coastsph.case.load import validate_case
+    from coastsph.app.validate import clock_shift
     t = np.arange(0, 20, 0.01)
     sim = 0.05 / np.cosh(2.0 * (t - 9.0)) ** 2
     f = tmp_path / "g.txt"

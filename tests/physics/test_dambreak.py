@@ -25,7 +25,7 @@ import numpy as np
 import pytest
 
 from coastsph import load_case
-from coastsph.runner import run_case
+from coastsph.app.runner import run_case
 
 DATA = Path(__file__).parents[1] / "data" / "dam_break"
 G = 9.81

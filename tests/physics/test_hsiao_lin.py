@@ -19,7 +19,7 @@ import pytest
 
 from coastsph import load_case
 from coastsph.probes.base import read_measurements
-from coastsph.runner import run_case
+from coastsph.app.runner import run_case
 
 
 @pytest.mark.slow

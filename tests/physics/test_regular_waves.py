@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 from coastsph import load_case
-from coastsph.runner import run_case
+from coastsph.app.runner import run_case
 from coastsph.waves import separate, zero_crossing
 
 CASE = Path(__file__).parents[1] / "data" / "cases" / "regular_flat.toml"

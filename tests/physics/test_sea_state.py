@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from coastsph import load_case
-from coastsph.runner import run_case
+from coastsph.app.runner import run_case
 from coastsph.waves import spectrum
 from coastsph.waves.spectra import components
 
@@ -72,8 +72,8 @@ def test_report_gives_the_sea_state_of_the_run(sea, sea_run):
 
     from typer.testing import CliRunner
 
-    from coastsph.cli import app
-    from coastsph.design.report import _band_of, record_window
+    from coastsph.app.cli import app
+    from coastsph.app.report import _band_of, record_window
     from coastsph.waves import sea_state
     t, e, names = sea
     out = sea_run[1]

@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from coastsph import load_case
-from coastsph.runner import run_case
+from coastsph.app.runner import run_case
 from coastsph.waves import agreement, solitary_celerity, solitary_profile
 
 CASE = Path(__file__).parents[1] / "data" / "cases" / "solitary_flat.toml"

@@ -18,8 +18,8 @@ import numpy as np
 import pytest
 
 from coastsph import load_case
-from coastsph.particles import FLUID
-from coastsph.runner import run_case
+from coastsph.sph.particles import FLUID
+from coastsph.app.runner import run_case
 
 CASE = Path(__file__).parents[1] / "data" / "cases" / "still_seawall.toml"
 

@@ -5,10 +5,10 @@ import math
 import numpy as np
 import pytest
 
-from coastsph.cases.still_water import build_still_water
-from coastsph.params import PhysicsParams
-from coastsph.particles import FLUID
-from coastsph.simulation import Simulation
+from coastsph.case.still_water import build_still_water
+from coastsph.sph.settings import PhysicsParams
+from coastsph.sph.particles import FLUID
+from coastsph.simulation.loop import Simulation
 
 G = 9.81
 

@@ -1,5 +1,5 @@
 """Still water against walls: the mDBC wall pressure and the 'wall' pressure probe
-(issue 16; the study is docs/validation/walls_study.py, the findings docs/validation/walls.md).
+(issue 16; the study is studies/walls_study.py, the findings docs/validation/walls.md).
 
 A closed tank 0.6 m long with water 0.3 m deep at spacing 0.01 m, settled 0.3 s, then run 1 s;
 the wall pressures are averaged over the last 0.4 s (sampled every 5 ms) so that the acoustic
@@ -10,12 +10,12 @@ import math
 import numpy as np
 import pytest
 
-from coastsph.build import build
-from coastsph.casefile import validate_case
-from coastsph.particles import FLUID
+from coastsph.case.build import build
+from coastsph.case.load import validate_case
+from coastsph.sph.particles import FLUID
 from coastsph.probes import make_probes
 from coastsph.probes.base import ProbeContext
-from coastsph.simulation import Simulation
+from coastsph.simulation.loop import Simulation
 
 DX = 0.01
 DEPTH = 0.3

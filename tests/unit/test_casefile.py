@@ -6,9 +6,9 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from coastsph.casefile import apply_override, builtin_cases, case_to_toml, load_case, parse_value
-from coastsph.cli import app
-from coastsph.errors import ConfigError
+from coastsph.case.load import apply_override, builtin_cases, case_to_toml, load_case, parse_value
+from coastsph.app.cli import app
+from coastsph.config.errors import ConfigError
 
 BASE = """
 name = "bad"

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from coastsph import Simulation
-from coastsph import checkpoint as ckpt
+from coastsph.output import checkpoint as ckpt
 
 
 @pytest.fixture

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from coastsph.design import (breaker_parameter, discharge_uncertainty, overtopping_smooth_slope,
-                             overtopping_vertical_wall, runup_smooth_slope,
-                             vertical_wall_impulsive, wavelength_m10)
+                             overtopping_vertical_wall, runup_smooth_slope, vertical_wall_impulsive,
+                             wavelength_m10)
 from coastsph.waves import spectrum
 from coastsph.waves.spectra import components
 

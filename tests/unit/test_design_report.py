@@ -1,4 +1,4 @@
-"""The design answers of a sea-state report (coastsph.design.report), on made-up series whose
+"""The design answers of a sea-state report (coastsph.app.report), on made-up series whose
 answers are known: an incident JONSWAP sea with a reflected one of known Kr, overtopping events
 of known volumes, run-up and force peaks drawn from a Rayleigh distribution."""
 
@@ -11,8 +11,8 @@ import xarray as xr
 
 from coastsph import load_case
 from coastsph.design import goda_wall, overtopping_volumes, runup_smooth_slope
-from coastsph.design.report import (design_answers, exceedance_level, one_in_n_maximum,
-                                    overtopping_events, up_crossings, wave_peaks)
+from coastsph.app.report import (design_answers, exceedance_level, one_in_n_maximum,
+                                 overtopping_events, up_crossings, wave_peaks)
 from coastsph.waves import wavenumber
 from coastsph.waves.spectra import components
 
@@ -207,7 +207,7 @@ def test_sweep_tabulates_q_against_eurotop(made_up, tmp_path):
     import json
     import shutil
 
-    from coastsph.sweep import add_design_answers
+    from coastsph.app.sweep import add_design_answers
     ds, truth = made_up
     folders = []
     for i in range(2):
@@ -229,7 +229,7 @@ def test_sweep_tabulates_q_against_eurotop(made_up, tmp_path):
 
 
 def test_the_run_up_band_is_shown_where_eurotop_gives_one():
-    from coastsph.design.report import _band
+    from coastsph.app.report import _band
     surging = runup_smooth_slope(0.0625, 1.316, 1 / 3)       # xi = 2.4: Eq. 5.2's maximum
     assert surging.low == surging.high and "no band given" in _band(surging)
     breaking = runup_smooth_slope(0.08, 1.0, 1 / 6)           # xi = 0.74: Eq. 5.1

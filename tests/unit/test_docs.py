@@ -1,4 +1,4 @@
-"""The documentation: docs/parameters.md is the generated table (one source of truth: params.py),
+"""The documentation: docs/parameters.md is the generated table (one source of truth: the schema),
 every relative link in the README and docs/*.md points at a file that exists, and the user-facing
 docs carry no tracker references."""
 
@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from coastsph.params import parameter_table
+from coastsph.case.schema import parameter_table
 
 ROOT = Path(__file__).parents[2]
 DOCS = ROOT / "docs"
@@ -16,8 +16,10 @@ DOCS = ROOT / "docs"
 PENDING = {DOCS / "extending.md"}
 
 
-def _pages():
-    return [ROOT / "README.md", *sorted(DOCS.glob("*.md"))]
+def _pages(findings: bool = False):
+    """The README and the user pages of docs/, with the findings pages of docs/validation/."""
+    pages = [ROOT / "README.md", *sorted(DOCS.glob("*.md"))]
+    return pages + sorted(DOCS.glob("validation/*.md")) if findings else pages
 
 
 def _anchors(text: str) -> set[str]:
@@ -28,15 +30,21 @@ def _anchors(text: str) -> set[str]:
 
 def test_parameters_page_is_current():
     text = (DOCS / "parameters.md").read_text()
-    assert parameter_table() in text, "regenerate it with 'python docs/make_parameters.py'"
-    render = runpy.run_path(str(DOCS / "make_parameters.py"))["render"]
-    assert text == render(), "regenerate it with 'python docs/make_parameters.py'"
-    assert "python docs/make_parameters.py" in text.split("| key |")[0]   # the note says how
+    assert parameter_table() in text, "regenerate it with 'python tools/make_parameters.py'"
+    render = runpy.run_path(str(ROOT / "tools" / "make_parameters.py"))["render"]
+    assert text == render(), "regenerate it with 'python tools/make_parameters.py'"
+    assert "python tools/make_parameters.py" in text.split("| key |")[0]   # the note says how
+
+
+def test_docs_hold_no_code():
+    # docs/ is for users: the study scripts are in studies/, the generator in tools/
+    assert not sorted(DOCS.rglob("*.py"))
+    assert (ROOT / "studies" / "study_io.py").is_file()
 
 
 def test_every_key_of_every_table_is_documented():
     # the optional tables ([wavemaker], [initial_wave]) and every wave maker's own keys included
-    from coastsph.initial_wave import InitialWaveConfig
+    from coastsph.case.initial_wave import InitialWaveConfig
     from coastsph.wavemakers.registry import DEFAULT_WAVE, REGISTRY
     table = parameter_table()
     for maker in REGISTRY.values():
@@ -56,7 +64,7 @@ def test_readme_points_at_the_moved_sections():
     assert "| key | default | unit | meaning |" not in readme     # the table lives in docs/
 
 
-@pytest.mark.parametrize("page", _pages(), ids=lambda p: p.name)
+@pytest.mark.parametrize("page", _pages(findings=True), ids=lambda p: str(p.relative_to(ROOT)))
 def test_relative_links_resolve(page):
     text = page.read_text()
     broken = []
@@ -72,7 +80,7 @@ def test_relative_links_resolve(page):
     assert not broken, f"{page.name}: {broken}"
 
 
-@pytest.mark.parametrize("page", _pages(), ids=lambda p: p.name)
+@pytest.mark.parametrize("page", _pages(), ids=lambda p: str(p.relative_to(ROOT)))
 def test_no_tracker_references(page):
     text = page.read_text()
     hits = re.findall(r".{0,30}(?:\b[Ii]ssues?\b(?: \d+|'s)|#\d+\b).{0,30}", text)

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from coastsph.eos import hydrostatic_density, pressures, tait_b, tait_pressure, tait_sound_speed
+from coastsph.sph.eos import hydrostatic_density, pressures, tait_b, tait_pressure, tait_sound_speed
 
 RHO0 = 1000.0
 GAMMA = 7.0

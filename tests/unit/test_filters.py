@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from coastsph.filters import density_filter
-from coastsph.neighbours import Grid, sort_by_cell
-from coastsph.particles import FIXED, FLUID
+from coastsph.sph.filters import density_filter
+from coastsph.sph.neighbours import Grid, sort_by_cell
+from coastsph.sph.particles import FIXED, FLUID
 
 DX = 0.01
 H = 1.3 * DX

@@ -6,11 +6,13 @@ import numpy as np
 import pytest
 import shapely
 
-from coastsph import build, load_case
-from coastsph.casefile import validate_case
-from coastsph.errors import ConfigError
-from coastsph.geometry import _trapezoid_points, check_particles, fluid_block, tank
-from coastsph.particles import FIXED, FLUID
+from coastsph.case import build
+from coastsph import load_case
+from coastsph.case.load import validate_case
+from coastsph.config.errors import ConfigError
+from coastsph.config.bed import _trapezoid_points
+from coastsph.case.geometry import check_particles, fluid_block, tank
+from coastsph.sph.particles import FIXED, FLUID
 
 
 def case(**over):

@@ -8,8 +8,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from coastsph.casefile import apply_override, load_case, validate_case
-from coastsph.errors import ConfigError
+from coastsph.case.load import apply_override, load_case, validate_case
+from coastsph.config.errors import ConfigError
 
 SRC = Path(__file__).parents[2] / "src" / "coastsph"
 
@@ -212,7 +212,7 @@ def test_pathological_overrides_are_config_errors(tmp_path, s):
 @pytest.mark.parametrize("v", ["a=" + "[" * 100_000, "a=" + "1" * 5000, "a=1:2:" + "9" * 5000],
                          ids=["nested", "digits", "count"])
 def test_pathological_vary_values_are_config_errors(v):
-    from coastsph.sweep import parse_vary
+    from coastsph.app.sweep import parse_vary
     _one_line_config_error(parse_vary, v)
 
 
@@ -230,7 +230,7 @@ def test_fuzzed_overrides_raise_only_config_errors(key, value):
 
 def test_the_cli_turns_a_pathological_file_into_one_line_and_exit_2(tmp_path):
     from typer.testing import CliRunner
-    from coastsph.cli import app
+    from coastsph.app.cli import app
     f = tmp_path / "deep.toml"
     f.write_text("a = " + "[" * 100_000 + "]" * 100_000)
     for args in (["show", str(f)], ["run", str(f), "--out", str(tmp_path / "o"), "--no-progress"],

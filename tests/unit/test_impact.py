@@ -1,4 +1,4 @@
-"""The wall-pressure impact table of validate (coastsph.validate.impact) on series with known
+"""The wall-pressure impact table of validate (coastsph.app.validate.impact) on series with known
 peak, plateau and noise, and the Buchner dam-break case's set-up."""
 
 import math
@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from coastsph import load_case
-from coastsph.validate import impact
+from coastsph.app.validate import impact
 
 H, G, RHO = 0.6, 9.81, 1000.0
 T = math.sqrt(H / G)

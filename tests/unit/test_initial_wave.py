@@ -5,10 +5,10 @@ import copy
 import numpy as np
 import pytest
 
-from coastsph.build import build
-from coastsph.casefile import validate_case
-from coastsph.errors import ConfigError
-from coastsph.particles import FLUID
+from coastsph.case.build import build
+from coastsph.case.load import validate_case
+from coastsph.config.errors import ConfigError
+from coastsph.sph.particles import FLUID
 
 BASE = {"name": "iw", "spacing": 0.02, "end_time": 0.3, "flume": {"length": 6.0, "height": 0.5},
         "water": {"level": 0.2}, "initial_wave": {"height": 0.07, "x": 2.0}}
@@ -50,7 +50,7 @@ def test_no_settling_and_particles_fill_the_wave(built):
     p = built.model.particles
     fl = p.kind == FLUID
     dx = 0.02
-    from coastsph.initial_wave import PlacedWave
+    from coastsph.case.initial_wave import PlacedWave
     pw = PlacedWave(built.case, built.geometry.represented_level)
     # every column's top particle is within one spacing under the wave's surface
     for x in (1.0, 1.5, 1.9, 2.0, 2.3, 3.0):
@@ -68,15 +68,15 @@ def test_no_settling_and_particles_fill_the_wave(built):
 def test_particles_carry_the_wave_velocity_and_pressure(built):
     p = built.model.particles
     fl = p.kind == FLUID
-    from coastsph.initial_wave import PlacedWave
+    from coastsph.case.initial_wave import PlacedWave
     pw = PlacedWave(built.case, built.geometry.represented_level)
     u, w, pr = pw.state(p.x[fl], p.z[fl], 1000.0)
     assert np.array_equal(p.u[fl], u) and np.array_equal(p.w[fl], w)
     assert p.u[fl].max() > 0.3            # under the crest, about c H / (d + H)
     m = built.model
     ph = built.case.physics
-    from coastsph.eos import tait_b
-    from coastsph.params import sound_speed
+    from coastsph.sph.eos import tait_b
+    from coastsph.sph.settings import sound_speed
     B = tait_b(sound_speed(ph, built.depth), ph.rho0, ph.gamma)
     p_tait = B * ((p.rho[fl] / ph.rho0) ** ph.gamma - 1.0)
     assert np.allclose(p_tait, np.maximum(pr, 0), rtol=1e-9, atol=1e-6)
@@ -90,14 +90,14 @@ def test_particles_carry_the_wave_velocity_and_pressure(built):
 
 def test_the_wave_travels_at_its_celerity_keeping_its_height():
     from coastsph.probes import ProbeContext, surface_elevation
-    from coastsph.simulation import Simulation
+    from coastsph.simulation.loop import Simulation
     b = build(_case(), check=False)
     Simulation(b.model, stop_time=0.3).run()
     ctx = ProbeContext(b.model, b.geometry)
     xs = np.arange(2.0, 3.6, 0.01)
     eta = np.array([surface_elevation(ctx, x, 0.0, 0.4) for x in xs]) - \
         b.geometry.represented_level
-    from coastsph.initial_wave import PlacedWave
+    from coastsph.case.initial_wave import PlacedWave
     c = PlacedWave(b.case, b.geometry.represented_level).wave.celerity
     # the crest's centre (the centroid of the part above half the height: the particle surface
     # is flat over a few spacings at the crest) has moved c t; the height is kept

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from coastsph.kernels import kernel_gradient_factors, kernel_values, wendland_alpha
+from coastsph.sph.kernels import kernel_gradient_factors, kernel_values, wendland_alpha
 
 DX = 0.01
 
@@ -127,7 +127,7 @@ def test_polar_integral(h):
 def test_kernel_sum_counts_each_particle_once():
     """An isolated particle's kernel sum is its own m W(0); inside a lattice of spacing dx and
     mass rho0 dx^2 (h = 2 dx) it is rho0 within 1 %."""
-    from coastsph.kernels import kernel_sum, wendland_alpha
+    from coastsph.sph.kernels import kernel_sum, wendland_alpha
     dx, h, rho0 = 0.01, 0.02, 1000.0
     one = kernel_sum(np.array([0.0]), np.array([0.0]), np.array([2.0]), h)
     assert one[0] == pytest.approx(2.0 * wendland_alpha(h), rel=1e-12)

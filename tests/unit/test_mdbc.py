@@ -1,4 +1,4 @@
-"""mDBC (coastsph.mdbc): ghost nodes mirrored across the wall, the first-order extrapolation
+"""mDBC (coastsph.sph.mdbc): ghost nodes mirrored across the wall, the first-order extrapolation
 that gives the wall particles the fluid's hydrostatic density, and the two wall velocities
 (continuity: mirrored; viscous terms: physics.wall_slip).  The still tank itself is in
 tests/physics/test_walls_still.py."""
@@ -6,10 +6,10 @@ tests/physics/test_walls_still.py."""
 import numpy as np
 import pytest
 
-from coastsph.build import build
-from coastsph.casefile import validate_case
-from coastsph.errors import ConfigError
-from coastsph.particles import FLUID, MOVING
+from coastsph.case.build import build
+from coastsph.case.load import validate_case
+from coastsph.config.errors import ConfigError
+from coastsph.sph.particles import FLUID, MOVING
 
 TANK = {"name": "tank", "spacing": 0.01, "end_time": 0.1, "flume": {"length": 0.6, "height": 0.45},
         "water": {"level": 0.3, "settle_time": 0.0}, "physics": {"boundary": "mdbc"}}
@@ -147,7 +147,7 @@ def test_near_the_free_surface_the_ghost_is_not_extrapolated(tank):
 
 
 def test_wall_guard_puts_fluid_back_out_of_the_bed_and_leaves_resting_water(tank):
-    from coastsph.mdbc import GUARD_DISTANCE, wall_guard
+    from coastsph.sph.mdbc import GUARD_DISTANCE, wall_guard
     m = tank.model
     p = m.particles.copy()
     dx = m.spacing
@@ -158,7 +158,7 @@ def test_wall_guard_puts_fluid_back_out_of_the_bed_and_leaves_resting_water(tank
     p.z[a], p.w[a], p.u[a] = -0.7 * dx, -0.3, 0.2        # went through the bed, still going down
     p.z[b_], p.w[b_] = 0.05 * dx, 0.4                    # too close, moving away: keep its w
     z0, w0 = p.z.copy(), p.w.copy()
-    from coastsph.neighbours import sort_by_cell
+    from coastsph.sph.neighbours import sort_by_cell
     order, cs = sort_by_cell(p.x, p.z, m.grid)
     q = p.copy()
     q.permute(order)

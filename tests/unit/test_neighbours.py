@@ -4,8 +4,8 @@ import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from coastsph.neighbours import (Grid, cell_ids, count_neighbours, counting_sort,
-                                 neighbour_lists, sort_by_cell)
+from coastsph.sph.neighbours import (Grid, cell_ids, count_neighbours, counting_sort,
+                                     neighbour_lists, sort_by_cell)
 
 
 def _brute_pairs(x, z, radius):
@@ -176,7 +176,7 @@ def test_columns_ordered_by_z_and_ties_stable():
 def test_near_fluid_flags_exactly_the_walls_with_fluid_in_reach():
     """A wall particle is flagged dry (0) only if no fluid particle is stored in its 3 x 3
     cells, so a dry one has no fluid within one cell side; fluid is never dry."""
-    from coastsph.neighbours import near_fluid
+    from coastsph.sph.neighbours import near_fluid
     rng = np.random.default_rng(7)
     grid = Grid.covering(0.0, 2.0, 0.0, 1.0, 0.1)
     n = 600

@@ -7,10 +7,10 @@ and ``physics.wall_continuity = "wall"`` put it back."""
 import numpy as np
 import pytest
 
-from coastsph.filters import density_filter, remove_local_mean
-from coastsph.kernels import kernel_sum
-from coastsph.neighbours import Grid, sort_by_cell
-from coastsph.particles import FIXED, FLUID
+from coastsph.sph.filters import density_filter, remove_local_mean
+from coastsph.sph.kernels import kernel_sum
+from coastsph.sph.neighbours import Grid, sort_by_cell
+from coastsph.sph.particles import FIXED, FLUID
 
 
 def _offset_drift(model, steps=150, dt=2e-4):
@@ -133,7 +133,7 @@ def test_mean_preserving_filter_keeps_a_linear_field():
 def test_the_remedies_resume_bit_for_bit(dambreak_model, tmp_path):
     """The options keep a run's sums in a fixed order: a checkpointed run continues exactly."""
     from coastsph import Simulation
-    from coastsph import checkpoint as ckpt
+    from coastsph.output import checkpoint as ckpt
     on = ("physics.xsph_continuity=true", "physics.filter_mean_preserving=true",
           'physics.boundary="mdbc"', 'physics.wall_continuity="wall"',
           'physics.shifting="fickian"', "physics.shifting_continuity=true")

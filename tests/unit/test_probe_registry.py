@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 from pydantic import BaseModel, Field, ValidationError
 
-from coastsph.config import StrictModel
-from coastsph.errors import _display_loc, format_validation_error
-from coastsph.params import Case
+from coastsph.config.fields import StrictModel
+from coastsph.config.errors import _display_loc, format_validation_error
+from coastsph.case.schema import Case
 from coastsph.probes import PROBE_TYPES, REGISTRY, ProbeConfig
 
 
@@ -96,7 +96,7 @@ def _probes_nc(folder, with_eta=True):
 
 
 def test_sweep_summaries_are_gathered_from_the_probe_classes(tmp_path):
-    from coastsph.sweep import Axis, gather
+    from coastsph.app.sweep import Axis, gather
     a, b, c = tmp_path / "m0", tmp_path / "m1", tmp_path / "m2"
     _probes_nc(a)
     _probes_nc(b, with_eta=False)

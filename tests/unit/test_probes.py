@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from coastsph import build
-from coastsph.casefile import validate_case
-from coastsph.particles import FLUID
+from coastsph.case import build
+from coastsph.case.load import validate_case
+from coastsph.sph.particles import FLUID
 from coastsph.probes import ProbeContext, ProbeRecorder, make_probes
 from coastsph.probes.structures import landward_volume
 
@@ -223,7 +223,7 @@ def test_corrected_pressure_reads_the_wall_across_a_gap():
 
 def test_pressure_half_a_spacing_above_the_bed_in_still_water():
     # the walls issue's check: after settling and 0.2 s, within 2 % of hydrostatic
-    from coastsph.simulation import Simulation
+    from coastsph.simulation.loop import Simulation
     b = build(_tank())
     Simulation(b.model, stop_time=0.2).run()
     s = sample(b)

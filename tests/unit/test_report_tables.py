@@ -1,9 +1,9 @@
-"""The validation report's wave-by-wave table (coastsph.validate._per_wave_table)."""
+"""The validation report's wave-by-wave table (coastsph.app.validate._per_wave_table)."""
 
 import numpy as np
 import xarray as xr
 
-from coastsph.validate import _per_wave_table
+from coastsph.app.validate import _per_wave_table
 
 
 def test_per_wave_volume_and_peak_force():
@@ -36,8 +36,8 @@ def test_no_table_without_overtopping_or_force():
 
 def test_numerics_line_names_the_density_ties():
     """A report's numerics line says which of the four density ties a run used."""
-    from coastsph.params import PhysicsParams
-    from coastsph.validate import numerics
+    from coastsph.sph.settings import PhysicsParams
+    from coastsph.app.validate import numerics
     plain = numerics(PhysicsParams(boundary="mdbc", shifting="fickian"))
     assert "mean-preserving" not in plain and "in continuity" not in plain
     assert "own velocity" not in plain

@@ -6,8 +6,8 @@ import math
 import pytest
 
 from coastsph import load_case
-from coastsph.build import build
-from coastsph.errors import ConfigError
+from coastsph.case.build import build
+from coastsph.config.errors import ConfigError
 from coastsph.probes import ProbeContext, make_probes
 from coastsph.probes.runup import RunupGauge
 

@@ -7,7 +7,7 @@ from types import SimpleNamespace
 
 import pytest
 
-from coastsph.schedules import IterationInterval, SpecifiedTimes, TimeInterval
+from coastsph.simulation.schedules import IterationInterval, SpecifiedTimes, TimeInterval
 
 
 def at(t=0.0, it=0):

@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from coastsph.casefile import validate_case
-from coastsph.errors import ConfigError
+from coastsph.case.load import validate_case
+from coastsph.config.errors import ConfigError
 from coastsph.wavemakers import (FocusedConfig, FocusedPaddle, IrregularConfig, IrregularPaddle,
                                  PaddleSite, make_wavemaker)
 from coastsph.waves import spectrum, wavenumber

@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from coastsph.casefile import validate_case
-from coastsph.errors import ConfigError
+from coastsph.case.load import validate_case
+from coastsph.config.errors import ConfigError
 from coastsph.wavemakers import IrregularConfig, PaddleSite, make_wavemaker, ramp
 from coastsph.waves import wavenumber
 from coastsph.waves.second_order import pair_transfer, second_order_series, transfer_matrices

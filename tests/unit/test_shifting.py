@@ -1,12 +1,12 @@
-"""Particle shifting (coastsph.shifting): down the concentration gradient inside the fluid, along
+"""Particle shifting (coastsph.sph.shifting): down the concentration gradient inside the fluid, along
 the surface at a free surface, nothing in still water, and a more uniform distribution."""
 
 import numpy as np
 import pytest
 
-from coastsph.neighbours import Grid, sort_by_cell
-from coastsph.particles import FIXED, FLUID
-from coastsph.shifting import MAX_SHIFT, shifts
+from coastsph.sph.neighbours import Grid, sort_by_cell
+from coastsph.sph.particles import FIXED, FLUID
+from coastsph.sph.shifting import MAX_SHIFT, shifts
 
 DX = 0.01
 H = 2.0 * DX

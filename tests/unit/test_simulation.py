@@ -8,9 +8,9 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from coastsph.errors import BlowUpError
-from coastsph.schedules import IterationInterval, SpecifiedTimes, TimeInterval
-from coastsph.simulation import Simulation
+from coastsph.simulation.loop import BlowUpError
+from coastsph.simulation.schedules import IterationInterval, SpecifiedTimes, TimeInterval
+from coastsph.simulation.loop import Simulation
 
 
 class Clock:
@@ -136,7 +136,7 @@ def test_dam_break_hits_its_output_times_and_end_time(dambreak_model):
 def test_filter_interval_filters_once_per_interval_of_simulated_time(dambreak_model):
     """physics.filter_interval (s): the density filter acts once each time the simulated time
     crosses a multiple of the interval, whatever dt is, and instead of every filter_every steps."""
-    from coastsph.simulation import Simulation
+    from coastsph.simulation.loop import Simulation
     for dt in (2.0e-4, 3.1e-4):
         m = dambreak_model(0.1, "physics.filter_interval=0.0025", settle=False)
         Simulation(m, stop_time=0.02, dt=dt).run()

@@ -12,11 +12,11 @@ import math
 import numpy as np
 import pytest
 
-from coastsph.particles import FIXED, FLUID, MOVING
-from coastsph.eos import pressures, tait_b
-from coastsph.interaction import (CellList, Options, P_EPS, ParticleArrays, PressureArrays, Rates,
-                                  Stress, build_interaction, pack_params)
-from coastsph.neighbours import Grid, sort_by_cell
+from coastsph.sph.particles import FIXED, FLUID, MOVING
+from coastsph.sph.eos import pressures, tait_b
+from coastsph.sph.interaction import (CellList, Options, P_EPS, ParticleArrays, PressureArrays,
+                                      Rates, Stress, build_interaction, pack_params)
+from coastsph.sph.neighbours import Grid, sort_by_cell
 
 DX = 0.01
 H = 1.3 * DX
@@ -316,8 +316,8 @@ def test_build_interaction_caches_and_rejects_unknown():
 
 def test_pack_params_is_what_the_model_uses():
     """The model's prm array is pack_params of its physics (one definition for both)."""
-    from coastsph.interaction import N_PRM, PARAMS, P_AP_IWDP, P_DD, P_DDH, physics_params
-    from coastsph.params import PhysicsParams
+    from coastsph.sph.interaction import N_PRM, PARAMS, P_AP_IWDP, P_DD, P_DDH, physics_params
+    from coastsph.sph.settings import PhysicsParams
     ph = PhysicsParams(density_diffusion=0.1, artificial_pressure=0.2)
     prm = physics_params(ph, 1.4 * DX, 12.0, DX)
     assert prm.shape == (N_PRM,) and len(PARAMS) == N_PRM and np.all(np.isfinite(prm))
@@ -400,7 +400,7 @@ def _strip(seed, drift):
 
 
 def test_column_blocks_cover_and_balance():
-    from coastsph.interaction import N_BLOCKS, column_blocks
+    from coastsph.sph.interaction import N_BLOCKS, column_blocks
     arrs, cs, grid, _ = _strip(0, 0.0)
     b = column_blocks(cs, grid.ncx, grid.ncz, N_BLOCKS, arrs[6])
     assert b[0] == 0 and b[-1] == grid.ncx

@@ -1,4 +1,4 @@
-"""Thread count and wait policy (coastsph.threads): the cores the process may use, the
+"""Thread count and wait policy (coastsph.sph.threads): the cores the process may use, the
 --threads option and COASTSPH_THREADS, and the OpenMP wait default set before Numba starts."""
 
 import os
@@ -8,7 +8,7 @@ import sys
 import numba
 import pytest
 
-from coastsph import threads
+from coastsph.sph import threads
 
 
 def test_usable_cores_follow_the_affinity_mask_and_the_cgroup_quota(monkeypatch):
@@ -60,7 +60,7 @@ def test_the_wait_default_is_set_before_numba_starts_unless_the_user_chose():
 
 def test_a_bad_thread_count_is_one_line_and_exit_2(tmp_path):
     from typer.testing import CliRunner
-    from coastsph.cli import app
+    from coastsph.app.cli import app
     for args in (["--threads", "x", "cases"], ["--threads", "0", "cases"]):
         r = CliRunner().invoke(app, args)
         assert r.exit_code == 2, r.output[-300:]

@@ -6,14 +6,13 @@ import math
 import numpy as np
 import pytest
 
-from coastsph.casefile import validate_case
-from coastsph.errors import ConfigError
+from coastsph.case.load import validate_case
+from coastsph.config.errors import ConfigError
 from coastsph.wavemakers.bichromatic import BichromaticConfig, BichromaticPaddle
-from coastsph.wavemakers import (REGISTRY, ActiveAbsorption, FileConfig, FilePaddle,
-                                 FocusedConfig, IrregularConfig, PaddleSite,
-                                 RegularConfig, RegularPaddle, SolitaryConfig, SolitaryPiston,
-                                 WaveMaker, WaveMakerConfig, make_wavemaker, paddle_amplitude,
-                                 paddle_x, ramp)
+from coastsph.wavemakers import (REGISTRY, ActiveAbsorption, FileConfig, FilePaddle, FocusedConfig,
+                                 IrregularConfig, PaddleSite, RegularConfig, RegularPaddle,
+                                 SolitaryConfig, SolitaryPiston, WaveMaker, WaveMakerConfig,
+                                 make_wavemaker, paddle_amplitude, paddle_x, ramp)
 from coastsph.waves import piston_transfer, wavenumber
 
 
@@ -109,9 +108,9 @@ def test_no_still_water_no_wavemaker():
 
 
 def test_paddle_particles_replace_the_left_wall():
-    from coastsph import build
-    from coastsph.geometry import PADDLE_GROUP
-    from coastsph.particles import FLUID, MOVING
+    from coastsph.case import build
+    from coastsph.case.geometry import PADDLE_GROUP
+    from coastsph.sph.particles import FLUID, MOVING
     c = validate_case({**BASE, "wavemaker": {"wave": "regular", "height": 0.03, "period": 1.2}})
     b = build(c, settle=False)
     p = b.model.particles
@@ -127,7 +126,7 @@ def test_paddle_particles_replace_the_left_wall():
 
 def test_active_absorption_pushes_back_against_a_surplus():
     from types import SimpleNamespace
-    from coastsph.particles import Particles
+    from coastsph.sph.particles import Particles
     target = RegularPaddle(0.04, 1.2, 0.3, ramp_periods=0, x_face=0.1)
     a = ActiveAbsorption(target, depth=0.3, level=0.3, spacing=0.02)
     face = 0.1 + target.displacement(0.3)                                # the face at t = 0.3 s
@@ -170,7 +169,7 @@ def test_the_base_class_defaults_and_its_abstract_members():
 
 
 def test_translation_is_a_motion_with_no_op_hooks():
-    from coastsph.motion import Motion, constant_velocity
+    from coastsph.sph.motion import Motion, constant_velocity
     t = constant_velocity(0.1)
     assert isinstance(t, Motion) and isinstance(_Creep(), Motion)
     assert t.get_state() == {} and t.after_step(None, 1e-3) is None
@@ -308,7 +307,7 @@ def test_active_absorption_does_not_drift_on_a_steady_error():
     correction would integrate it into sqrt(g/h) 0.002 t, 1.1 m in 100 s; with it the paddle
     leaves its rest position by a few centimetres and comes back."""
     from types import SimpleNamespace
-    from coastsph.particles import Particles
+    from coastsph.sph.particles import Particles
     target = RegularPaddle(1e-9, 1.2, 0.3, ramp_periods=0, x_face=0.1)
     a = ActiveAbsorption(target, depth=0.3, level=0.3, spacing=0.02, drift_time=12.0)
     dt = 0.01

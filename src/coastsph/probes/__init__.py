@@ -14,7 +14,7 @@ To add a probe:
    and ``sample(ctx)``; optionally ``summaries`` and ``summarize(ds)`` for sweeps.
 3. Add the class to ``PROBE_TYPES`` below.
 
-From ``PROBE_TYPES`` come :func:`make_probes`, the ``Case.probes`` union in :mod:`coastsph.params`
+From ``PROBE_TYPES`` come :func:`make_probes`, the ``Case.probes`` union in :mod:`coastsph.case.schema`
 (and so the parameter table and the error locations), the geometry checks and the sweep
 summaries.
 """
@@ -25,8 +25,7 @@ from typing import Annotated, Union
 
 from pydantic import Field
 
-from .base import (AtPointConfig, AtXConfig, Probe, ProbeConfig, ProbeContext, Summary,
-                   Variable)
+from .base import AtPointConfig, AtXConfig, Probe, ProbeConfig, ProbeContext, Summary, Variable
 from .gauges import FrontGauge, InundationGauge, SurfaceGauge, surface_elevation
 from .points import PressureProbe, VelocityProbe
 from .recorder import ProbeRecorder

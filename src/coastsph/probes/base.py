@@ -11,9 +11,9 @@ from typing import ClassVar
 
 import numpy as np
 
-from ..config import StrictModel, param
-from ..kernels import wendland_alpha
-from ..neighbours import sort_by_cell
+from ..config.fields import StrictModel, param
+from ..sph.kernels import wendland_alpha
+from ..sph.neighbours import sort_by_cell
 
 
 class ProbeConfig(StrictModel):
@@ -38,7 +38,7 @@ class ProbeConfig(StrictModel):
     def check(self, case, key: str) -> None:
         """Raise ValueError, one line naming ``key`` (e.g. 'probes.3') and the value, if this probe
         does not fit ``case`` (outside the flume, an unknown structure); called by
-        :func:`coastsph.geometry.validate_case_geometry` after the names are checked unique."""
+        :func:`coastsph.case.geometry.validate_case_geometry` after the names are checked unique."""
 
 
 class AtXConfig(ProbeConfig):
@@ -66,7 +66,7 @@ class AtPointConfig(AtXConfig):
 
     def check(self, case, key: str) -> None:
         super().check(case, key)
-        from ..geometry import bed_z
+        from ..config.bed import bed_z
         H = case.flume.height
         zb = float(bed_z(case, np.linspace(0, case.flume.length, 2001)).min())
         if not zb <= self.z <= H:

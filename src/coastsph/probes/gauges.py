@@ -7,8 +7,8 @@ from typing import Literal
 
 import numpy as np
 
-from ..config import param
-from ..particles import FLUID
+from ..config.fields import param
+from ..sph.particles import FLUID
 from .base import AtXConfig, Probe, ProbeConfig, ProbeContext, Summary, Variable
 
 THRESHOLD = 0.5  # fluid volume fraction that marks the free surface

@@ -5,11 +5,11 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
-from ..kernels import solve_first_order, wendland_fac, wendland_w
-from ..neighbours import stencil
-from ..particles import FLUID
-from ..terms.pressure import pressure_pair
-from ..terms.viscosity import laminar_pair
+from ..sph.kernels import solve_first_order, wendland_fac, wendland_w
+from ..sph.neighbours import stencil
+from ..sph.particles import FLUID
+from ..sph.terms.pressure import pressure_pair
+from ..sph.terms.viscosity import laminar_pair
 
 
 @njit(parallel=True, cache=True)

@@ -8,7 +8,7 @@ from typing import Literal
 
 import numpy as np
 
-from ..config import param
+from ..config.fields import param
 from .base import AtPointConfig, Probe, Variable
 
 DRY = 0.1  # below this fluid volume fraction a point counts as dry (Shepard, velocity)

@@ -92,7 +92,7 @@ class ProbeRecorder:
         """The samples as an xarray Dataset: dimension ``time`` and one dimension per probe
         family (e.g. ``surface_gauge``) whose coordinate holds the probe names."""
         import xarray as xr
-        import coastsph
+        from .._version import __version__
         t = np.asarray(self.times, dtype=float)
         ds = xr.Dataset(coords={"time": ("time", t, {"units": "s", "long_name": "simulated time"})})
         fams: dict = {}
@@ -116,7 +116,7 @@ class ProbeRecorder:
                                     "leaving the domain (cumulative)"})
         case = self.built.case
         ds.attrs.update({"title": f"coastsph probes: {case.name}", "source": f"coastsph "
-                         f"{coastsph.__version__}", "case": case.name,
+                         f"{__version__}", "case": case.name,
                          "spacing_m": case.spacing, "Conventions": "CF-1.8"})
         return ds
 

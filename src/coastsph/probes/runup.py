@@ -17,8 +17,8 @@ from typing import Literal
 import numpy as np
 from pydantic import model_validator
 
-from ..config import param
-from ..particles import FLUID
+from ..config.fields import param
+from ..sph.particles import FLUID
 from .base import Probe, ProbeConfig, Summary, Variable
 
 

@@ -7,8 +7,8 @@ from typing import Literal
 
 import numpy as np
 
-from ..config import param
-from ..particles import FLUID
+from ..config.fields import param
+from ..sph.particles import FLUID
 from .base import AtXConfig, Probe, ProbeConfig, Summary, Variable
 
 
@@ -146,7 +146,7 @@ def heel(built, structure: str) -> tuple[float, float]:
     geo = built.geometry.structures.get(structure)
     if geo is None:
         return 0.0, 0.0
-    from ..geometry import bed_z
+    from ..config.bed import bed_z
     _, z0, x1, _ = geo.bounds
     return float(x1), max(float(z0), float(bed_z(built.case, np.array([x1]))[0]))
 

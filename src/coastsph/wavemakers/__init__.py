@@ -1,6 +1,6 @@
 """Wave makers: paddle motions for moving boundary particles (the case's ``[wavemaker]``).
 
-A wave maker is a :class:`~coastsph.wavemakers.base.WaveMaker` (a :class:`coastsph.motion.Motion`):
+A wave maker is a :class:`~coastsph.wavemakers.base.WaveMaker` (a :class:`coastsph.sph.motion.Motion`):
 its ``motion(t) -> (X, dX/dt)`` is the paddle (for a flap, the still-water-level point)
 excursion from rest; the base class turns it into the paddle particles' positions and velocities
 for a piston or a flap, and gives the excursions that place the paddle and the no-op hooks

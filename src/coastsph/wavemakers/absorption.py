@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..particles import FLUID
+from ..sph.particles import FLUID
 from .base import G, WaveMaker
 
 

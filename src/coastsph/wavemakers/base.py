@@ -11,8 +11,8 @@ from typing import ClassVar, Literal
 import numpy as np
 from pydantic import model_validator
 
-from ..config import StrictModel, param
-from ..motion import Motion
+from ..config.fields import StrictModel, param
+from ..sph.motion import Motion
 
 G = 9.81
 

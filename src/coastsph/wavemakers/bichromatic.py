@@ -16,7 +16,7 @@ from typing import ClassVar, Literal
 
 import numpy as np
 
-from ..config import param
+from ..config.fields import param
 from ..waves.theory import flap_transfer, piston_transfer, wavelength, wavenumber
 from .base import G, WAVE_DESCRIPTION, PaddleSite, WaveMaker, WaveMakerConfig, ramp
 from .components import ComponentPaddle

@@ -9,7 +9,7 @@ from typing import Literal
 import numpy as np
 from pydantic import model_validator
 
-from ..config import param
+from ..config.fields import param
 from .base import WAVE_DESCRIPTION, PaddleSite, WaveMaker, WaveMakerConfig
 
 

@@ -14,7 +14,7 @@ from typing import Literal
 import numpy as np
 from pydantic import model_validator
 
-from ..config import param
+from ..config.fields import param
 from ..waves.spectra import expected_max_crest, newwave_amplitudes
 from ..waves.theory import wavenumber
 from .base import WAVE_DESCRIPTION, PaddleSite, check_height

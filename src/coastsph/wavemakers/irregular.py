@@ -12,7 +12,7 @@ from typing import ClassVar, Literal
 import numpy as np
 from pydantic import model_validator
 
-from ..config import param
+from ..config.fields import param
 from ..waves.spectra import components
 from ..waves.theory import wavelength
 from .base import WAVE_DESCRIPTION, PaddleSite, WaveMakerConfig, check_height

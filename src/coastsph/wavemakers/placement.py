@@ -1,6 +1,6 @@
 """Where the paddle stands and whether the ``[wavemaker]`` table fits the case: the paddle's rest
 position, its largest excursion and the wave-maker checks (called from
-:func:`coastsph.geometry.validate_case_geometry`)."""
+:func:`coastsph.case.geometry.validate_case_geometry`)."""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ from .registry import make_wavemaker
 
 def _theory_maker(case) -> WaveMaker:
     """The case's maker at a face at x = 0 (for its excursions only)."""
-    from ..geometry import bed_z
+    from ..config.bed import bed_z
     wm = case.wavemaker
     lv = case.water.level
     zb = float(bed_z(case, wm.x or 0.0))
@@ -47,7 +47,7 @@ def arrival_time(case, x: float) -> float | None:
     """When the sea reaches x (s): the maker's start, its ramp, and the travel of the peak
     period's group (linear group velocity over the depth at x = 0) from x = 0 to ``x`` (m).
     None for a maker without a (peak) period (solitary, file)."""
-    from ..geometry import bed_z
+    from ..config.bed import bed_z
     from ..waves import group_velocity
     wm = case.wavemaker
     tp = peak_period(wm)
@@ -61,7 +61,7 @@ def arrival_time(case, x: float) -> float | None:
 def paddle_site(case, level: float | None = None) -> PaddleSite:
     """The paddle's site: face at :func:`paddle_x`, the bed there, still-water ``level`` (default
     ``water.level``; the model uses the level its particles represent)."""
-    from ..geometry import bed_z
+    from ..config.bed import bed_z
     xp = paddle_x(case)
     zb = float(bed_z(case, xp))
     lv = case.water.level if level is None else level
@@ -72,7 +72,7 @@ def validate_wavemaker(case) -> None:
     """Wave-maker checks, each naming its key: still water present, the bed below it at the
     paddle, the maker's own checks (``WaveMakerConfig.check``: wave height below the depth and
     the breaking limits, a readable paddle file), the paddle inside the flume."""
-    from ..geometry import bed_z
+    from ..config.bed import bed_z
     wm = case.wavemaker
     lv = case.water.level
     if lv is None:

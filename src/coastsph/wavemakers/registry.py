@@ -1,6 +1,6 @@
 """The one list of wave makers: ``REGISTRY`` maps the ``[wavemaker]`` ``wave`` name to the maker
 class.  The case's ``[wavemaker]`` table (:data:`WAVEMAKER_CONFIG_UNION`, used by
-:class:`coastsph.params.Case`) is the union of the registered makers' ``config`` models,
+:class:`coastsph.case.schema.Case`) is the union of the registered makers' ``config`` models,
 discriminated by ``wave``; :func:`make_wavemaker` builds the maker a table names."""
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ from pydantic import BeforeValidator, Field
 
 from .absorption import ActiveAbsorption
 from .bichromatic import BichromaticPaddle
-from ..config import DefaultTag
+from ..config.fields import DefaultTag
 from .base import PaddleSite, WaveMaker, WaveMakerConfig
 from .file import FilePaddle
 from .focused import FocusedPaddle

@@ -11,10 +11,10 @@ from typing import ClassVar, Literal
 
 from pydantic import model_validator
 
-from ..config import param
+from ..config.fields import param
 from ..waves.theory import flap_transfer, piston_transfer, wavelength, wavenumber
-from .base import (G, HEIGHT_DESCRIPTION, WAVE_DESCRIPTION, PaddleSite, WaveMaker,
-                   WaveMakerConfig, check_height, ramp)
+from .base import (G, HEIGHT_DESCRIPTION, WAVE_DESCRIPTION, PaddleSite, WaveMaker, WaveMakerConfig,
+                   check_height, ramp)
 
 
 class RegularConfig(WaveMakerConfig):

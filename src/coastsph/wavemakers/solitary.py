@@ -9,10 +9,10 @@ from typing import Literal
 
 from pydantic import model_validator
 
-from ..config import param
+from ..config.fields import param
 from ..waves.theory import solitary_celerity, solitary_n
-from .base import (G, HEIGHT_DESCRIPTION, WAVE_DESCRIPTION, PaddleSite, WaveMaker,
-                   WaveMakerConfig, check_height)
+from .base import (G, HEIGHT_DESCRIPTION, WAVE_DESCRIPTION, PaddleSite, WaveMaker, WaveMakerConfig,
+                   check_height)
 
 
 class SolitaryConfig(WaveMakerConfig):

@@ -29,7 +29,7 @@ equation of the steady flow, p = rho (R - g Y - |grad psi|^2 / 2), exact for thi
 The result agrees with the asymptotic series: the Froude number with
 F^2 = 1 + e - e^2/20 - 3 e^3/70 + O(e^4) (Grimshaw 1971; Fenton 1972), and the surface with
 Grimshaw's third order (both checked in the tests).  It is what the ``[initial_wave]`` case key
-puts in the domain at t = 0 (:mod:`coastsph.initial_wave`).
+puts in the domain at t = 0 (:mod:`coastsph.case.initial_wave`).
 """
 
 from __future__ import annotations

@@ -1,0 +1,5 @@
+"""``python -m coastsph``: the command line (:mod:`coastsph.app.cli`)."""
+
+from .app.cli import main
+
+main()

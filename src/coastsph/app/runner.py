@@ -1,0 +1,299 @@
+"""Run a case with its standard outputs (the layer the command line and the README API use)."""
+
+from __future__ import annotations
+
+import json
+import math
+import shutil
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..case.build import Built, build
+from ..case.schema import Case, ScheduleConfig
+from ..probes import ProbeRecorder, make_probes
+from ..simulation.schedules import IterationInterval, SpecifiedTimes, TimeInterval
+from ..simulation.loop import BlowUpError
+from ..sph.particles import FLUID
+from ..simulation.loop import Simulation
+from ..output.plotting import scatter_particles
+from ..output.writers import ImageWriter, VTKWriter
+
+
+@dataclass
+class RunResult:
+    built: Built
+    simulation: Simulation
+    folder: Path | None
+    probes: ProbeRecorder
+    snapshots: dict            # image time -> (x, z, p, kind) copies
+
+    @property
+    def model(self):
+        return self.simulation.model
+
+
+def schedule_of(cfg: ScheduleConfig):
+    """The schedule object of a schedule table (None when the table is empty)."""
+    if cfg.every is not None:
+        return TimeInterval(cfg.every)
+    if cfg.iterations is not None:
+        return IterationInterval(cfg.iterations)
+    if cfg.times is not None:
+        return SpecifiedTimes(list(cfg.times))
+    return None
+
+
+def prepare_folder(out: Path) -> Path:
+    """Create ``out`` (after validation has passed), clearing earlier coastsph outputs."""
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        from ..config.errors import ConfigError
+        raise ConfigError(f"output folder = {str(out)!r}: exists and is not a folder")
+    out.mkdir(parents=True, exist_ok=True)
+    for sub in ("vtk", "images"):
+        if (out / sub).is_dir():
+            shutil.rmtree(out / sub)
+    if (out / "checkpoints").is_dir():
+        shutil.rmtree(out / "checkpoints")
+    for f in ("probes.csv", "probes.nc", "dt.csv", "summary.json", "case.toml", "run.log"):
+        if (out / f).exists():
+            (out / f).unlink()
+    return out
+
+
+def hydrostatic_scale(built: Built) -> float:
+    """Colour-scale top for pressure pictures: rho0 g h0 (Pa)."""
+    ph = built.case.physics
+    return ph.rho0 * ph.gravity * built.depth
+
+
+def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: bool = True,
+             built: Built | None = None, resume: bool = False, handle_signals: bool = False,
+             report=None) -> RunResult:
+    """Build and run a case.  With ``out``: probes.nc / probes.csv, VTK series (vtk/*.vtu and
+    particles.pvd), PNG snapshots, checkpoints, dt.csv, summary.json (the run log: code version,
+    dt statistics, wall time, counts), case.toml (the resolved case) and run.log.
+
+    ``resume``: continue the run in ``out`` from its newest valid checkpoint (the outputs then
+    continue with no sample missing or repeated).  ``handle_signals``: SIGINT/SIGTERM stop the run
+    after the current step and write a checkpoint (stop_reason 'signal')."""
+    import signal
+    from .._version import __version__
+    from ..output import checkpoint as ckpt
+    from ..case.load import case_to_toml
+    report = report or (lambda msg: None)
+    restored = None
+    if resume:
+        found = ckpt.load_latest(Path(out) / "checkpoints", report)
+        if found is None:
+            from ..config.errors import ConfigError
+            raise ConfigError(f"--resume {str(out)!r}: no usable checkpoint in {out}/checkpoints")
+        restored = found
+    built = built or build(case, settle=not resume)
+    model = built.model
+    extra = {}
+    if restored is not None:
+        ckpt.restore_model(model, restored[1])
+        extra = json.loads(str(restored[1]["json"]))
+        for gid, st in extra.get("motions", {}).items():
+            mo = model.motions.get(int(gid))
+            if mo is not None:
+                mo.set_state(st)
+    dt = case.time.dt if case.time.dt_mode == "fixed" else None
+    sim = Simulation(model, stop_time=case.end_time, dt=dt, progress=progress,
+                     keep_previous=out is not None)
+    if case.time.remove_density_outside is not None:
+        sim.remove_density = tuple(case.time.remove_density_outside)
+        fluid0 = int((model.particles.kind == FLUID).sum()) + model.removed
+        sim.remove_density_limit = int(case.time.remove_density_limit * fluid0)
+    if restored is not None:
+        sim.dt_history = list(restored[1]["dt_history"])
+        sim.wall_time = float(restored[1]["scalars"][2])
+    snapshots: dict = {}
+    oc = case.output
+
+    def grab(s):
+        m = s.model
+        p = m.particles
+        snapshots[round(m.time, 9)] = (p.x.copy(), p.z.copy(), m.pressure(), p.kind.copy())
+
+    if out is not None and not resume:
+        out = prepare_folder(out)
+        (out / "case.toml").write_text(case_to_toml(case))
+    recorder = ProbeRecorder(make_probes(built), built, out)
+    named = {}
+    sched = schedule_of(oc.probes)
+    if sched is not None:
+        sim.add_callback(recorder, sched, "probes", finalize=recorder.finalize)
+        named["probes"] = (sched, recorder)
+    img = schedule_of(oc.images)
+    if img is not None:
+        sim.add_callback(grab, img, "snapshots")
+        named["snapshots"] = (img, None)
+    vtk_writer = None
+    if out is not None:
+        vs = schedule_of(oc.vtk)
+        if vtk and vs is not None:
+            (out / "vtk").mkdir(exist_ok=True)
+            vtk_writer = VTKWriter(out / "vtk")
+            sim.add_callback(vtk_writer, vs, "vtk")
+            named["vtk"] = (vs, vtk_writer)
+        if img is not None:
+            (out / "images").mkdir(exist_ok=True)
+            vmax = hydrostatic_scale(built) if oc.images.field == "pressure" else None
+            iw_sched = schedule_of(oc.images)
+            iw = ImageWriter(out / "images", colour_by=oc.images.field, vmax=vmax)
+            sim.add_callback(iw, iw_sched, "images")
+            named["images"] = (iw_sched, iw)
+
+    def state_for_checkpoint():
+        st = {"schedules": {k: v[0].get_state() for k, v in named.items()},
+              "probes": recorder.get_state(),
+              "vtk_entries": vtk_writer.entries if vtk_writer is not None else [],
+              "motions": {str(g): s for g, m in model.motions.items() if (s := m.get_state())},
+              "case": json.loads(case.model_dump_json()), "coastsph_version": __version__}
+        return st
+
+    cs = schedule_of(oc.checkpoint) if out is not None else None
+
+    def write_checkpoint(s):
+        ckpt.write(out / "checkpoints", s, state_for_checkpoint(), keep=oc.checkpoint.keep)
+
+    if cs is not None:
+        sim.add_callback(write_checkpoint, cs, "checkpoint")     # last: after every writer
+        named["checkpoint"] = (cs, None)
+    if restored is not None:
+        for k, (sc, _) in named.items():
+            if k in extra.get("schedules", {}):
+                sc.set_state(extra["schedules"][k])
+        recorder.set_state(extra["probes"])
+        if vtk_writer is not None:
+            vtk_writer.entries = [tuple(e) for e in extra.get("vtk_entries", [])]
+            vtk_writer.write_index()
+    if out is not None:
+        log = (out / "run.log").open("a" if resume else "w")
+        if resume:
+            log.write(f"resumed from {restored[0].name} at t = {model.time:.6g} s, step "
+                      f"{model.iteration}\n")
+            text = case_to_toml(case)
+            if (out / "case.toml").read_text() != text:
+                (out / "case.toml").write_text(text)
+                log.write(f"case changed on resume: end_time = {case.end_time} s, "
+                          f"time.remove_density_outside = {case.time.remove_density_outside}, "
+                          f"time.remove_density_limit = {case.time.remove_density_limit}\n")
+        else:
+            log.write(f"coastsph {__version__}: case {case.name!r}, {model.n} particles "
+                      f"({model.summary()['fluid']} fluid), spacing {case.spacing} m, h0 = "
+                      f"{built.depth:.4g} m, c0 = {model.c0:.4g} m/s\n")
+            geo = built.geometry
+            if geo.represented_level is not None:
+                log.write(f"still-water level: water.level = {case.water.level} m, represented by "
+                          f"the particles as {geo.represented_level:.6g} m\n")
+            if built.settled.get("steps"):
+                log.write(f"settled before t = 0: {built.settled['steps']} damped steps, residual "
+                          f"speed {built.settled['vmax']:.3g} m/s set to 0\n")
+        log.write(f"{sim!r}\n")
+        log.flush()
+    old_handlers = {}
+    if handle_signals:
+        def _stop(signum, frame):
+            sim.stop_requested = True
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            old_handlers[sig] = signal.signal(sig, _stop)
+    n_dr0 = len(model.density_removals)
+    t0 = time.perf_counter()
+    try:
+        sim.run()
+        if sim.stop_reason == "signal" and out is not None:
+            write_checkpoint(sim)
+    except BlowUpError as e:
+        if out is not None and sim.previous is not None:
+            # the state just before the failing step, for ParaView; the checkpoints stay as they were
+            w = VTKWriter(out / "vtk", prefix="before_blowup")
+            (out / "vtk").mkdir(exist_ok=True)
+            w.write_particles(sim.previous, model, sim.previous_time)
+            log.write(f"blow-up: {e}; state before it in vtk/before_blowup_00000.vtu\n")
+        raise
+    except BaseException as e:
+        if out is not None:
+            log.write(f"stopped: {type(e).__name__}: {e}\n")
+        raise
+    finally:
+        for sig, h in old_handlers.items():
+            signal.signal(sig, h)
+        if out is not None:
+            wall = time.perf_counter() - t0
+            _write_logs(sim, out, wall, __version__, case)
+            for st, tt, k, xx, zz, rr in model.density_removals[n_dr0:]:
+                log.write(f"removed {k} fluid particle(s) for density at step {st}, t = {tt:.6g} s "
+                          f"(worst x = {xx:.4g} m, z = {zz:.4g} m, rho = {rr:.5g} kg/m^3)\n")
+            log.write(f"t = {model.time:.6g} s, {model.iteration} steps, wall {wall:.1f} s, "
+                      f"removed particles {model.removed} ({model.removed_density} for density), "
+                      f"stop: {sim.stop_reason or 'error'}\n")
+            log.close()
+    return RunResult(built, sim, out, recorder, snapshots)
+
+
+def _write_logs(sim: Simulation, out: Path, wall: float, version: str, case: Case) -> None:
+    m = sim.model
+    dts = np.asarray(sim.dt_history)
+    np.savetxt(out / "dt.csv", np.column_stack([np.cumsum(dts), dts]) if dts.size else np.zeros((0, 2)),
+               delimiter=",", header="time_s,dt_s", comments="", fmt="%.9g")
+    summary = {
+        "coastsph_version": version, "case": case.name,
+        "time_s": m.time, "steps": m.iteration, "particles": m.n,
+        # the time loop's wall time summed over a run and its resumes; and this process's part
+        "wall_s": sim.wall_time, "wall_s_this_session": wall,
+        **{k: v for k, v in m.summary().items()},
+        "dt_min_s": float(dts.min()) if dts.size else math.nan,
+        "dt_median_s": float(np.median(dts)) if dts.size else math.nan,
+        "dt_max_s": float(dts.max()) if dts.size else math.nan,
+        "particle_steps_per_s": m.n * m.iteration / sim.wall_time if sim.wall_time > 0 else math.nan,
+        "density_filter_applications": m.filter_applications,
+        "removed_particles": m.removed,
+        "removed_for_density": m.removed_density,
+        "wall_guard_moves": m.guard_moves,
+        "density_removals": [list(r) for r in m.density_removals],   # (step, t, count, x, z, rho)
+        "stop_reason": sim.stop_reason,
+        "resolved_case": json.loads(case.model_dump_json()),
+    }
+    (out / "summary.json").write_text(json.dumps(summary, indent=2))
+
+
+def comparison_figure(results: dict, path: Path, vmax: float | None = None) -> Path:
+    """The paper's Fig. 2 layout: one column per variant (e.g. no filter | MLS), one row per time."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    labels = list(results)
+    times = sorted(set.intersection(*(set(r.snapshots) for r in results.values())))
+    if not times:
+        raise ValueError("no common snapshot times to compare")
+    fig, axes = plt.subplots(len(times), len(labels), figsize=(5.5 * len(labels), 2.9 * len(times)),
+                             squeeze=False, dpi=100)
+    if vmax is None:
+        allp = np.concatenate([r.snapshots[t][2][r.snapshots[t][3] == FLUID]
+                               for r in results.values() for t in times])
+        vmax = float(np.percentile(allp, 99))
+    # one frame for every panel: the walls' extent (the tank), so panels compare directly
+    x0, z0, _, k0 = next(iter(results.values())).snapshots[times[0]]
+    xlim = (x0[k0 != FLUID].min(), x0[k0 != FLUID].max())
+    zlim = (z0[k0 != FLUID].min(), z0[k0 != FLUID].max())
+    for j, lab in enumerate(labels):
+        for i, t in enumerate(times):
+            x, z, p, k = results[lab].snapshots[t]
+            ax = axes[i, j]
+            ax.set_xlim(*xlim)
+            ax.set_ylim(*zlim)
+            sc = scatter_particles(ax, x, z, p, k, results[lab].simulation.model.spacing, vmax,
+                                   xlim[1] - xlim[0], zlim[1] - zlim[0])
+            ax.set_aspect("equal")
+            ax.set_title(f"{lab}, t = {t:.2f} s", fontsize=9)
+            ax.tick_params(labelsize=7)
+    fig.colorbar(sc, ax=axes, label="pressure (Pa)", shrink=0.6)
+    fig.savefig(path)
+    plt.close(fig)
+    return path

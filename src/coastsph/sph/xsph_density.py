@@ -1,0 +1,109 @@
+"""Continuity with the velocity the particles move with (``physics.xsph_continuity = true``;
+off by default, the paper's model).
+
+The continuity equation (Eq. 12) is the time derivative of the kernel sum: for particles that
+move with their velocity u,
+
+    d/dt sum_b m_b W_ab = sum_b m_b (u_a - u_b) . grad_a W_ab = d rho_a/dt,
+
+so a particle's density minus its kernel sum stays fixed and any crowding of the particles
+shows in the density, and so in the pressure that resists it.  With XSPH (Eq. 11) the particles
+move with u + du instead, du_a = eps sum_b m_b/rho_ab (u_b - u_a) W_ab, and the continuity
+equation no longer sees all of their motion: the kernel sum drifts away from the density the
+particles carry (docs/validation/packing.md measures this).  Taking the XSPH velocity in the
+continuity equation too restores the identity; :func:`add_transport_continuity` adds what it
+contributes,
+
+    sum_b m_b (du_a - du_b) . grad_a W_ab,
+
+to every particle's density rate after the force pass.  It does so on the force evaluation
+whose rates advance the step (the predictor-corrector's second, the Verlet scheme's only one):
+the predictor's half-step density is only an intermediate, and the step's change of the kernel
+sum is the one its positions make.  One more pair walk per step, a gradient and a dot product
+per pair.  Boundary particles have du = 0 and take their share as in Eq. 12 (under mDBC their
+density is set from the fluid anyway).
+
+Particle shifting moves the particles as XSPH does, by a displacement continuity does not see;
+with ``physics.shifting_continuity`` the same sum over the shifts themselves (in m, so that it
+gives the density change) is added to the density, the gradient taken halfway through the
+shift (:meth:`coastsph.sph.model.Model.apply_shifting`).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from .interaction import N_BLOCKS, column_blocks, gather_candidates
+from .kernels import wendland_fac
+from .particles import FLUID
+
+
+@njit(cache=True, fastmath=True)
+def _sweep_column(c, x, z, du, dw, mass, kind, start, ncz, ncx, zs, near, reach, h, alpha,
+                  drho, buf):
+    """The pairs whose lower-indexed member is in column ``c``: inside the column (b > a) and
+    with column c + 1, gathered as the force pass gathers them
+    (:func:`coastsph.sph.interaction.gather_candidates`); each pair's share goes to both members."""
+    r2max = 4.0 * h * h
+    col = c * ncz
+    a0 = start[col]
+    a1 = start[col + ncz]
+    has_next = c + 1 < ncx
+    n1 = start[col + 2 * ncz] if has_next else a1
+    lo_ptr = a1
+    for a in range(a0, a1):
+        if near[a] == 0:
+            continue
+        xa = x[a]
+        za = z[a]
+        k, lo_ptr = gather_candidates(a, a1, n1, has_next, lo_ptr, x, z, zs, reach, r2max, buf)
+        fa = kind[a] == FLUID
+        dua = du[a]
+        dwa = dw[a]
+        ma = mass[a]
+        acc = 0.0
+        for kk in range(k):
+            b = buf[kk]
+            if not (fa or kind[b] == FLUID):
+                continue
+            dx = xa - x[b]
+            dz = za - z[b]
+            fac = wendland_fac(math.sqrt(dx * dx + dz * dz), h, alpha)
+            t = fac * ((dua - du[b]) * dx + (dwa - dw[b]) * dz)
+            acc += mass[b] * t
+            drho[b] += ma * t
+        drho[a] += acc
+
+
+@njit(parallel=True, cache=True, fastmath=True)
+def add_transport_continuity(x, z, du, dw, mass, kind, start, ncx, ncz, zs, near, reach, h,
+                             capacity, drho):
+    """drho_a += sum_b m_b (du_a - du_b) . grad_a W_ab: the share of the continuity equation of
+    a motion (du, dw) the particles make on top of the velocity continuity saw (m/s, giving
+    kg/m^3/s; or m, giving the density change in kg/m^3), zero for boundary particles.  The
+    cell list's arrays (``CellList``: start, ncx, ncz, zs, near, cell as ``reach``, capacity)
+    as the force pass takes them, and its column blocks in two phases, so that the sums are in
+    a fixed order (a resumed run repeats them bit for bit)."""
+    alpha = 7.0 / (4.0 * math.pi * h * h)
+    bounds = column_blocks(start, ncx, ncz, N_BLOCKS, kind)
+    nb = bounds.shape[0] - 1
+    for phase in range(2):
+        for k in prange(nb):
+            buf = np.empty(capacity, dtype=np.int64)   # the block's candidate scratch
+            c_first = bounds[k] if phase == 0 else bounds[k + 1] - 1
+            c_end = bounds[k + 1] - 1 if phase == 0 else bounds[k + 1]
+            for c in range(c_first, c_end):
+                _sweep_column(c, x, z, du, dw, mass, kind, start, ncz, ncx, zs, near, reach, h,
+                              alpha, drho, buf)
+
+
+@njit(parallel=True, cache=True)
+def xsph_corrections(u, w, vx, vz, kind, du, dw):
+    """du, dw = the XSPH correction vx - u, vz - w of fluid particles, 0 for boundary ones."""
+    for a in prange(u.shape[0]):
+        fl = kind[a] == FLUID
+        du[a] = vx[a] - u[a] if fl else 0.0
+        dw[a] = vz[a] - w[a] if fl else 0.0
