@@ -4,9 +4,10 @@ the surface at a free surface, nothing in still water, and a more uniform distri
 import numpy as np
 import pytest
 
+from coastsph.sph.interaction import CellList, ParticleArrays
 from coastsph.sph.neighbours import Grid, sort_by_cell
 from coastsph.sph.particles import FIXED, FLUID
-from coastsph.sph.shifting import MAX_SHIFT, shifts
+from coastsph.sph.shifting import MAX_SHIFT, ShiftArrays, shifts
 
 DX = 0.01
 H = 2.0 * DX
@@ -28,8 +29,8 @@ def _shift(x, z, u, w, kind=None, coef_dt=2.0 * 1e-3, surface=1.5):
     rho = np.full(n, 1000.0)
     mass = np.full(n, 1000.0 * DX * DX)
     sx, sz, div = np.zeros(n), np.zeros(n), np.zeros(n)
-    shifts(x, z, u, w, rho, mass, kind, cs, g.xmin, g.zmin, g.cell, g.ncx, g.ncz, H, DX,
-           coef_dt, surface, sx, sz, div)
+    shifts(ParticleArrays(x, z, u, w, rho, mass, kind, u, w), CellList.of(cs, g, z, kind), H, DX,
+           coef_dt, surface, ShiftArrays(sx, sz, div))
     return x, z, sx, sz, div, kind
 
 

@@ -12,6 +12,7 @@ from typing import ClassVar
 import numpy as np
 
 from ..config.fields import StrictModel, param
+from ..sph.interaction import CellList, ParticleArrays
 from ..sph.kernels import wendland_alpha
 from ..sph.neighbours import sort_by_cell
 
@@ -101,10 +102,18 @@ class ProbeContext:
         d["cell_start"] = cs
         return d
 
-    @property
-    def grid_args(self):
-        g = self.model.grid
-        return g.xmin, g.zmin, g.cell, g.ncx, g.ncz
+    @cached_property
+    def particles(self) -> ParticleArrays:
+        """The sorted particles' arrays as the probe kernels take them (:mod:`.kernels`)."""
+        s = self.sorted
+        return ParticleArrays(s["x"], s["z"], s["u"], s["w"], s["rho"], s["mass"], s["kind"],
+                              s["u"], s["w"])
+
+    @cached_property
+    def cells(self) -> CellList:
+        """The cell list of the sorted particles, on the model's grid."""
+        s = self.sorted
+        return CellList.of(s["cell_start"], self.model.grid, s["z"], s["kind"])
 
     @property
     def h(self) -> float:
@@ -124,8 +133,7 @@ class ProbeContext:
         pz = np.ascontiguousarray(pz, dtype=float)
         tx = px if tx is None else np.ascontiguousarray(tx, dtype=float)
         tz = pz if tz is None else np.ascontiguousarray(tz, dtype=float)
-        return extrapolate_corrected(tx, tz, px, pz, s["x"], s["z"], s["rho"], s["mass"],
-                                     s["kind"], s["p"], s["cell_start"], *self.grid_args, self.h,
+        return extrapolate_corrected(tx, tz, px, pz, self.particles, s["p"], self.cells, self.h,
                                      self.alpha, full_support)
 
     def interpolate(self, px, pz) -> np.ndarray:
@@ -133,9 +141,8 @@ class ProbeContext:
         from .kernels import interpolate_fluid
         s = self.sorted
         return interpolate_fluid(np.ascontiguousarray(px, dtype=float),
-                                 np.ascontiguousarray(pz, dtype=float), s["x"], s["z"], s["rho"],
-                                 s["mass"], s["kind"], s["p"], s["u"], s["w"], s["cell_start"],
-                                 *self.grid_args, self.h, self.alpha)
+                                 np.ascontiguousarray(pz, dtype=float), self.particles, s["p"],
+                                 self.cells, self.h, self.alpha)
 
 
 @dataclass

@@ -1,4 +1,10 @@
-"""Compiled loops shared by the probes (particles sorted by cell; see :class:`ProbeContext`)."""
+"""Compiled loops shared by the probes (particles sorted by cell; see :class:`ProbeContext`).
+
+Their arrays come in the groups of :mod:`coastsph.sph.interaction`: the particles as a
+:class:`~coastsph.sph.interaction.ParticleArrays` (x, z, u, w, rho, mass, kind), their cell list
+as a :class:`~coastsph.sph.interaction.CellList` (start, xmin, zmin, cell, ncx, ncz), and the
+pressure p (Pa) per particle beside them.  The loops are parallel, so each takes the arrays out
+of its groups before its prange loop (GROUPS_IN_PARALLEL in :mod:`coastsph.sph.interaction`)."""
 
 from __future__ import annotations
 
@@ -13,10 +19,24 @@ from ..sph.terms.viscosity import laminar_pair
 
 
 @njit(parallel=True, cache=True)
-def interpolate_fluid(px, pz, x, z, rho, mass, kind, p, u, w, cell_start, xmin, zmin, cell, ncx,
-                      ncz, h, alpha):
-    """At each point (px, pz): S = sum_b V_b W (the fluid volume fraction, V_b = m_b/rho_b) and
-    the sums sum_b V_b W f_b for f = p, u, w, over fluid particles b only."""
+def interpolate_fluid(px, pz, pa, p, cells, h, alpha):
+    """At each point (px, pz) (m): S = sum_b V_b W (the fluid volume fraction, V_b = m_b/rho_b)
+    and the sums sum_b V_b W f_b for f = p, u, w, over fluid particles b only; ``pa``
+    (ParticleArrays), ``p`` (Pa) and ``cells`` (CellList) as in the module, ``h`` (m),
+    ``alpha`` the Wendland normalisation (1/m^2).  Returns (n, 4)."""
+    x = pa.x
+    z = pa.z
+    u = pa.u
+    w = pa.w
+    rho = pa.rho
+    mass = pa.mass
+    kind = pa.kind
+    cell_start = cells.start
+    xmin = cells.xmin
+    zmin = cells.zmin
+    cell = cells.cell
+    ncx = cells.ncx
+    ncz = cells.ncz
     n = px.shape[0]
     out = np.zeros((n, 4))
     inv = 1.0 / cell
@@ -50,10 +70,9 @@ def interpolate_fluid(px, pz, x, z, rho, mass, kind, p, u, w, cell_start, xmin, 
 
 
 @njit(parallel=True, cache=True)
-def extrapolate_corrected(tx, tz, px, pz, x, z, rho, mass, kind, p, cell_start, xmin, zmin, cell,
-                          ncx, ncz, h, alpha, full_support):
-    """At each point (px, pz): the fluid volume fraction S = sum_b V_b W and the pressure and its
-    gradient from the first-order (kernel-gradient corrected, Liu & Liu 2006) interpolation over
+def extrapolate_corrected(tx, tz, px, pz, pa, p, cells, h, alpha, full_support):
+    """At each point (px, pz) (m): the fluid volume fraction S = sum_b V_b W and the pressure and
+    its gradient from the first-order (kernel-gradient corrected, Liu & Liu 2006) interpolation over
     fluid particles, which reproduces a linear pressure field exactly also where the kernel
     support is cut by a wall or the free surface; returned is that linear field at the target
     (tx, tz): p + (t - p) . grad p (the target is the point itself for a plain interpolation, a
@@ -63,8 +82,20 @@ def extrapolate_corrected(tx, tz, px, pz, x, z, rho, mass, kind, p, cell_start, 
     |det|/S^3 is 0.44 with the support full to one side, 0.14 with the nearest row h away,
     1e-14 at 1.5 h).  With ``full_support`` > 0 the Shepard value is also used where fluid and
     wall particles together fill less than that fraction of the support (a node at the free
-    surface or at a front: a gradient from half a support is not extrapolated).  Returns
-    (n, 2)."""
+    surface or at a front: a gradient from half a support is not extrapolated).  ``pa``
+    (ParticleArrays), ``p`` (Pa) and ``cells`` (CellList) as in the module, ``h`` (m), ``alpha``
+    the Wendland normalisation (1/m^2).  Returns (n, 2)."""
+    x = pa.x
+    z = pa.z
+    rho = pa.rho
+    mass = pa.mass
+    kind = pa.kind
+    cell_start = cells.start
+    xmin = cells.xmin
+    zmin = cells.zmin
+    cell = cells.cell
+    ncx = cells.ncx
+    ncz = cells.ncz
     n = px.shape[0]
     out = np.zeros((n, 2))
     inv = 1.0 / cell
@@ -116,12 +147,26 @@ def extrapolate_corrected(tx, tz, px, pz, x, z, rho, mass, kind, p, cell_start, 
 
 
 @njit(parallel=True, cache=True)
-def boundary_forces(x, z, u, w, rho, p, mass, kind, group, gid, cell_start, xmin, zmin, cell, ncx,
-                    ncz, h, alpha, nu0, eta2):
-    """Per particle of boundary group ``gid``: the force (N/m) the fluid exerts on it, the
-    reaction to the pressure (Eq. 5) and laminar viscous (Eq. 6) pair forces on each fluid
-    neighbour a, f_b = -sum_a m_a (dv_a/dt from b).  Returned per particle (n, 2); summing them
-    in order keeps the total independent of the thread count."""
+def boundary_forces(pa, p, group, gid, cells, h, alpha, nu0, eta2):
+    """Per particle of boundary group ``gid`` (``group``: each particle's group id): the force
+    (N/m) the fluid exerts on it, the reaction to the pressure (Eq. 5) and laminar viscous
+    (Eq. 6) pair forces on each fluid neighbour a, f_b = -sum_a m_a (dv_a/dt from b); ``pa``
+    (ParticleArrays), ``p`` (Pa) and ``cells`` (CellList) as in the module, ``h`` (m), ``alpha``
+    the Wendland normalisation (1/m^2), ``nu0`` (m^2/s), ``eta2`` = 0.01 h^2 (m^2).  Returned per
+    particle (n, 2); summing them in order keeps the total independent of the thread count."""
+    x = pa.x
+    z = pa.z
+    u = pa.u
+    w = pa.w
+    rho = pa.rho
+    mass = pa.mass
+    kind = pa.kind
+    cell_start = cells.start
+    xmin = cells.xmin
+    zmin = cells.zmin
+    cell = cells.cell
+    ncx = cells.ncx
+    ncz = cells.ncz
     n = x.shape[0]
     out = np.zeros((n, 2))
     inv = 1.0 / cell

@@ -199,9 +199,8 @@ class StructureForce(Probe):
         from .kernels import boundary_forces
         s = ctx.sorted
         m = ctx.model
-        f = boundary_forces(s["x"], s["z"], s["u"], s["w"], s["rho"], s["p"], s["mass"], s["kind"],
-                            s["group"], self.gid, s["cell_start"], *ctx.grid_args, ctx.h, ctx.alpha,
-                            m.physics.nu0, 0.01 * ctx.h * ctx.h)
+        f = boundary_forces(ctx.particles, s["p"], s["group"], self.gid, ctx.cells, ctx.h,
+                            ctx.alpha, m.physics.nu0, 0.01 * ctx.h * ctx.h)
         return (float(np.sum(f[:, 0])), float(np.sum(f[:, 1])),
                 overturning_moment(s["x"], s["z"], f[:, 0], f[:, 1], *self.about))
 

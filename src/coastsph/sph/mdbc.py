@@ -49,6 +49,7 @@ is not supported with mDBC.
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit, prange
@@ -63,18 +64,52 @@ FULL_SUPPORT = 0.9  # below this sum over fluid and wall the ghost is near the f
                     # Shepard, not extrapolated
 
 
+class WallVelocities(NamedTuple):
+    """What :func:`mdbc_update` writes per particle: the velocity continuity sees, u, w (m/s),
+    and the velocity the viscous terms see, uv, wv (m/s) - the fields of the same names of
+    :class:`coastsph.sph.interaction.ParticleArrays` in the force pass under mDBC."""
+
+    u: np.ndarray
+    w: np.ndarray
+    uv: np.ndarray
+    wv: np.ndarray
+
+
 @njit(parallel=True, cache=True, fastmath=True)
-def mdbc_update(x, z, u, w, rho, mass, kind, gx, gz, cell_start, xmin, zmin, cell, ncx, ncz,
-                h, rho0, slip, inside, ou, ow, vu, vw, wall_continuity=False):
+def mdbc_update(pa, gx, gz, cells, h, rho0, slip, inside, out, wall_continuity=False):
     """Set rho of every boundary particle from its ghost node (see the module), and the
-    velocities the force pass uses: ``ou, ow`` for continuity, ``vu, vw`` for the viscous
-    terms (the particle's own for fluid; for walls see the module).  ``u, w`` themselves are
-    not changed: for a wall particle they are its wall velocity, zero or its motion's.
+    velocities the force pass uses into ``out`` (:class:`WallVelocities`): ``out.u, out.w`` for
+    continuity, ``out.uv, out.wv`` for the viscous terms (the particle's own for fluid; for
+    walls see the module).  ``pa`` (:class:`coastsph.sph.interaction.ParticleArrays`): the state,
+    of which x, z, u, w, rho, mass, kind are read and rho is written; ``pa.u, pa.w`` themselves
+    are not changed: for a wall particle they are its wall velocity, zero or its motion's.
+    ``gx, gz``: each particle's offset to its ghost node (m); ``cells``
+    (:class:`coastsph.sph.interaction.CellList`): the cell list the state is sorted by (start,
+    xmin, zmin, cell, ncx, ncz are used); ``h`` (m), ``rho0`` (kg/m^3).
     ``slip``: 0 no-slip, 1 free-slip, 2 the wall's own velocity; ``wall_continuity``:
     continuity sees the wall's own velocity whatever ``slip`` is (``physics.wall_continuity =
     "wall"``), so that a fluid particle's density keeps following its kernel sum, fixed wall
     particles included (docs/validation/packing.md).  ``inside`` receives 1 where
     the first-order system was used, 0.5 Shepard, 0 no fluid (a diagnostic)."""
+    # parallel loop: arrays taken from the groups by attribute (see GROUPS_IN_PARALLEL in
+    # coastsph.sph.interaction)
+    x = pa.x
+    z = pa.z
+    u = pa.u
+    w = pa.w
+    rho = pa.rho
+    mass = pa.mass
+    kind = pa.kind
+    cell_start = cells.start
+    xmin = cells.xmin
+    zmin = cells.zmin
+    cell = cells.cell
+    ncx = cells.ncx
+    ncz = cells.ncz
+    ou = out.u
+    ow = out.w
+    vu = out.uv
+    vw = out.wv
     n = x.shape[0]
     inv = 1.0 / cell
     alpha = 7.0 / (4.0 * math.pi * h * h)

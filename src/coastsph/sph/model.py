@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit, prange
@@ -54,9 +55,49 @@ class Domain:
     zmax: float
 
 
+class State(NamedTuple):
+    """The fields a step integrates: positions x, z (m), velocities u, w (m/s) and density rho
+    (kg/m^3) per particle."""
+
+    x: np.ndarray
+    z: np.ndarray
+    u: np.ndarray
+    w: np.ndarray
+    rho: np.ndarray
+
+    @classmethod
+    def of(cls, p) -> "State":
+        """The arrays of a :class:`coastsph.sph.particles.Particles`."""
+        return cls(p.x, p.z, p.u, p.w, p.rho)
+
+
+def _rates(F) -> Rates:
+    """The :class:`Rates` group of the arrays of a :class:`Forces`."""
+    return Rates(F.ax, F.az, F.drho, F.vx, F.vz, F.visc_max)
+
+
 @njit(parallel=True, cache=True)
-def _advance(x0, z0, u0, w0, rho0_, vx, vz, ax, az, drho, kind, dt, rho_ref, x, z, u, w, rho):
-    """state = state0 + dt * F for fluid; boundary: density only, clamped at rho0."""
+def _advance(s0, kind, rates, dt, rho_ref, s):
+    """state ``s`` = state ``s0`` + dt * F for fluid (:class:`State` both; F from ``rates``,
+    :class:`Rates`: the XSPH velocity vx, vz, the accelerations ax, az and drho; ``dt`` in s);
+    boundary: density only, clamped at ``rho_ref`` (rho0, kg/m^3).  ``s`` may be ``s0``."""
+    # parallel loop: arrays taken from the groups by attribute (see GROUPS_IN_PARALLEL in
+    # coastsph.sph.interaction)
+    x0 = s0.x
+    z0 = s0.z
+    u0 = s0.u
+    w0 = s0.w
+    rho0_ = s0.rho
+    vx = rates.vx
+    vz = rates.vz
+    ax = rates.ax
+    az = rates.az
+    drho = rates.drho
+    x = s.x
+    z = s.z
+    u = s.u
+    w = s.w
+    rho = s.rho
     for i in prange(x0.shape[0]):
         if kind[i] == FLUID:
             x[i] = x0[i] + dt * vx[i]
@@ -89,13 +130,29 @@ def _max_displacement2(x0, z0, x1, z1):
 
 
 @njit(parallel=True, cache=True)
-def _verlet(x, z, u, w, rho, um, wm, rhom, vx, vz, ax, az, drho, kind, dt, euler, rho_ref):
-    """One Verlet step (Gomez-Gesteira et al. 2012, as DualSPHysics):
+def _verlet(s, prev, kind, rates, dt, euler, rho_ref):
+    """One Verlet step (Gomez-Gesteira et al. 2012, as DualSPHysics) of state ``s``
+    (:class:`State`) with the rates F, D of ``rates`` (:class:`Rates`; ``dt`` in s):
     r^n+1 = r^n + dt v^n + dt^2/2 F^n (v: the XSPH velocity), and
     u^n+1 = u^n-1 + 2 dt F^n, rho^n+1 = rho^n-1 + 2 dt D^n, or with ``euler``
-    u^n+1 = u^n + dt F^n, rho^n+1 = rho^n + dt D^n.  ``um, wm, rhom`` hold the values of the
-    step before and receive those of this one.  Boundary particles: density only, clamped at
-    rho0."""
+    u^n+1 = u^n + dt F^n, rho^n+1 = rho^n + dt D^n.  ``prev`` (:class:`State`; its u, w, rho
+    are used, x and z are not) holds the values of the step before and receives those of this
+    one.  Boundary particles: density only, clamped at ``rho_ref`` (rho0, kg/m^3)."""
+    # parallel loop: arrays taken from the groups by attribute (see GROUPS_IN_PARALLEL in
+    # coastsph.sph.interaction)
+    x = s.x
+    z = s.z
+    u = s.u
+    w = s.w
+    rho = s.rho
+    um = prev.u
+    wm = prev.w
+    rhom = prev.rho
+    vx = rates.vx
+    vz = rates.vz
+    ax = rates.ax
+    az = rates.az
+    drho = rates.drho
     hdt2 = 0.5 * dt * dt
     for i in prange(x.shape[0]):
         rn = rho[i]
@@ -294,7 +351,7 @@ class Model:
         pressures_and_reciprocals(s.rho, self.B, ph.rho0, ph.gamma, F.p, F.pr2, F.irho2)
         pres = PressureArrays(F.p, F.pr2, F.irho2)
         cells = self.cells
-        rates = Rates(F.ax, F.az, F.drho, F.vx, F.vz, F.visc_max)
+        rates = _rates(F)
         tau = Stress(F.txx, F.txz, F.tzz, F.nut)
         if self._lagged:
             # SPS stress from the velocity gradient of the previous force evaluation, the new
@@ -321,9 +378,7 @@ class Model:
     def _add_transport(self, s: Particles, du, dw, out) -> None:
         """out += the share of continuity of the motion (du, dw) continuity did not see
         (:func:`coastsph.sph.xsph_density.add_transport_continuity`)."""
-        c = self.cells
-        add_transport_continuity(s.x, s.z, du, dw, s.mass, s.kind, c.start, c.ncx, c.ncz, c.zs,
-                                 c.near, c.cell, self.h, c.capacity, out)
+        add_transport_continuity(s.x, s.z, du, dw, s.mass, s.kind, self.cells, self.h, out)
 
     def apply_density_filter(self):
         p = self.particles
@@ -339,35 +394,32 @@ class Model:
     def apply_mdbc(self, s: Particles):
         """Boundary densities of state ``s`` from the fluid at their ghost nodes
         (:mod:`coastsph.sph.mdbc`); ``s`` sorted like the cell lists.  Returns the velocities the
-        force pass uses in continuity and in the viscous terms (the fluid's own; the walls'
+        force pass uses in continuity and in the viscous terms, a
+        :class:`coastsph.sph.mdbc.WallVelocities` (u, w, uv, wv: the fluid's own; the walls'
         see :mod:`coastsph.sph.mdbc`)."""
-        from .mdbc import mdbc_update
+        from .mdbc import WallVelocities, mdbc_update
         if s is self.particles and self._stale(s):
             self._sort(self.half)
-        g = self.grid
         ph = self.physics
-        mdbc_update(s.x, s.z, s.u, s.w, s.rho, s.mass, s.kind, s.gx, s.gz, self.cell_start,
-                    g.xmin, g.zmin, g.cell, g.ncx, g.ncz, self.h, ph.rho0,
+        vel = WallVelocities(self._mdbc_u, self._mdbc_w, self._mdbc_vu, self._mdbc_vw)
+        mdbc_update(ParticleArrays.of(s), s.gx, s.gz, self.cells, self.h, ph.rho0,
                     {"no-slip": 0, "free-slip": 1, "wall": 2}[ph.wall_slip], self._mdbc_state,
-                    self._mdbc_u, self._mdbc_w, self._mdbc_vu, self._mdbc_vw,
-                    ph.wall_continuity == "wall")
-        return self._mdbc_u, self._mdbc_w, self._mdbc_vu, self._mdbc_vw
+                    vel, ph.wall_continuity == "wall")
+        return vel
 
     def apply_shifting(self, dt: float, prev=None) -> None:
         """Shift the fluid particles (:mod:`coastsph.sph.shifting`) with the velocities of the
         step just taken.  With ``physics.shifting_continuity`` the density change the shift
         makes goes to the Verlet state of the step before (``prev``) too, so that both of the
         leapfrog's interleaved densities carry it."""
-        from .shifting import apply_shifts, shifts
+        from .shifting import ShiftArrays, apply_shifts, shifts
         p = self.particles
         if self._stale(p):
             self._sort(self.half)
-        g = self.grid
         ph = self.physics
         sx, sz, div = self._shift
-        shifts(p.x, p.z, p.u, p.w, p.rho, p.mass, p.kind, self.cell_start, g.xmin, g.zmin,
-               g.cell, g.ncx, g.ncz, self.h, self.spacing, ph.shifting_coefficient * dt,
-               ph.shifting_surface, sx, sz, div)
+        shifts(ParticleArrays.of(p), self.cells, self.h, self.spacing,
+               ph.shifting_coefficient * dt, ph.shifting_surface, ShiftArrays(sx, sz, div))
         if not ph.shifting_continuity:
             apply_shifts(p.x, p.z, sx, sz)
             return
@@ -423,16 +475,15 @@ class Model:
         self._filter_by_steps()
         t0 = self.time
         F = self.compute_forces(p)
-        _advance(p.x, p.z, p.u, p.w, p.rho, F.vx, F.vz, F.ax, F.az, F.drho, p.kind, 0.5 * dt,
-                 ph.rho0, half.x, half.z, half.u, half.w, half.rho)
+        _advance(State.of(p), p.kind, _rates(F), 0.5 * dt, ph.rho0, State.of(half))
         self.apply_motions(half, self.time + 0.5 * dt)
         if self._stale(half):
             # a particle moved too far for the cell lists: re-sort on state*
             self._sort(half, by=half)
         F = self.compute_forces(half)
         self._xsph_continuity(half, F)
-        _advance(p.x, p.z, p.u, p.w, p.rho, F.vx, F.vz, F.ax, F.az, F.drho, p.kind, dt,
-                 ph.rho0, p.x, p.z, p.u, p.w, p.rho)
+        s = State.of(p)
+        _advance(s, p.kind, _rates(F), dt, ph.rho0, s)
         self._finish_step(t0, dt, F, half.rho, None)
 
     def _step_verlet(self, dt: float) -> None:
@@ -452,8 +503,7 @@ class Model:
         self._xsph_continuity(p, F)
         euler = (self._verlet_euler or self.filter_applications != filters
                  or self.iteration % self.time_params.verlet_steps == 0)
-        _verlet(p.x, p.z, p.u, p.w, p.rho, prev.u, prev.w, prev.rho, F.vx, F.vz, F.ax, F.az,
-                F.drho, p.kind, dt, euler, ph.rho0)
+        _verlet(State.of(p), State.of(prev), p.kind, _rates(F), dt, euler, ph.rho0)
         self._verlet_euler = False
         self._finish_step(t0, dt, F, p.rho, prev)
 

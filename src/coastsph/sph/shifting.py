@@ -35,7 +35,9 @@ fraction of a particle's own displacement per step.
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
+import numpy as np
 from numba import njit, prange
 
 from .kernels import wendland_fac, wendland_w
@@ -47,14 +49,44 @@ TENSILE_N = 4      # its exponent
 MAX_SHIFT = 0.1    # largest shift per step, in spacings
 
 
+class ShiftArrays(NamedTuple):
+    """What :func:`shifts` writes per particle: the shift sx, sz (m) and the position divergence
+    div r (-, 2 inside the fluid in 2-D)."""
+
+    sx: np.ndarray
+    sz: np.ndarray
+    div: np.ndarray
+
+
 @njit(parallel=True, cache=True, fastmath=True)
-def shifts(x, z, u, w, rho, mass, kind, cell_start, xmin, zmin, cell, ncx, ncz, h, spacing,
-           coef_dt, surface, sx, sz, div):
-    """The shift (m) of every fluid particle into ``sx, sz`` and its position divergence into
-    ``div`` (0 for boundary particles).  ``coef_dt`` = A dt (s); ``surface``: the divergence
-    below which a particle is at the free surface.  Two passes: the concentration gradient and
-    the divergence of every fluid particle, then the shift, tangential only for a particle at
-    the surface or within 2h of one (the free-surface region of Sun et al. 2017)."""
+def shifts(pa, cells, h, spacing, coef_dt, surface, out):
+    """The shift (m) of every fluid particle into ``out.sx, out.sz`` and its position divergence
+    into ``out.div`` (``out``: :class:`ShiftArrays`; 0 for boundary particles).  ``pa``
+    (:class:`coastsph.sph.interaction.ParticleArrays`): the state, of which x, z, u, w, rho,
+    mass, kind are read; ``cells`` (:class:`coastsph.sph.interaction.CellList`): the cell list
+    it is sorted by (start, xmin, zmin, cell, ncx, ncz are used); ``h`` and ``spacing`` (m);
+    ``coef_dt`` = A dt (s); ``surface``: the divergence below which a particle is at the free
+    surface.  Two passes: the concentration gradient and the divergence of every fluid particle,
+    then the shift, tangential only for a particle at the surface or within 2h of one (the
+    free-surface region of Sun et al. 2017)."""
+    # parallel loops: arrays taken from the groups by attribute (see GROUPS_IN_PARALLEL in
+    # coastsph.sph.interaction)
+    x = pa.x
+    z = pa.z
+    u = pa.u
+    w = pa.w
+    rho = pa.rho
+    mass = pa.mass
+    kind = pa.kind
+    cell_start = cells.start
+    xmin = cells.xmin
+    zmin = cells.zmin
+    cell = cells.cell
+    ncx = cells.ncx
+    ncz = cells.ncz
+    sx = out.sx
+    sz = out.sz
+    div = out.div
     n = x.shape[0]
     inv = 1.0 / cell
     alpha = 7.0 / (4.0 * math.pi * h * h)

@@ -42,11 +42,19 @@ from .particles import FLUID
 
 
 @njit(cache=True, fastmath=True)
-def _sweep_column(c, x, z, du, dw, mass, kind, start, ncz, ncx, zs, near, reach, h, alpha,
-                  drho, buf):
+def _sweep_column(c, x, z, du, dw, mass, kind, cells, h, alpha, drho, buf):
     """The pairs whose lower-indexed member is in column ``c``: inside the column (b > a) and
     with column c + 1, gathered as the force pass gathers them
-    (:func:`coastsph.sph.interaction.gather_candidates`); each pair's share goes to both members."""
+    (:func:`coastsph.sph.interaction.gather_candidates`, from ``cells``, a
+    :class:`coastsph.sph.interaction.CellList`: start, ncx, ncz, zs, near and cell as the
+    reach); each pair's share goes to both members.  ``buf``: candidate scratch of at least
+    ``cells.capacity``.  Not parallel, so the group is read in place."""
+    start = cells.start
+    ncz = cells.ncz
+    ncx = cells.ncx
+    zs = cells.zs
+    near = cells.near
+    reach = cells.cell
     r2max = 4.0 * h * h
     col = c * ncz
     a0 = start[col]
@@ -79,14 +87,21 @@ def _sweep_column(c, x, z, du, dw, mass, kind, start, ncz, ncx, zs, near, reach,
 
 
 @njit(parallel=True, cache=True, fastmath=True)
-def add_transport_continuity(x, z, du, dw, mass, kind, start, ncx, ncz, zs, near, reach, h,
-                             capacity, drho):
+def add_transport_continuity(x, z, du, dw, mass, kind, cells, h, drho):
     """drho_a += sum_b m_b (du_a - du_b) . grad_a W_ab: the share of the continuity equation of
     a motion (du, dw) the particles make on top of the velocity continuity saw (m/s, giving
-    kg/m^3/s; or m, giving the density change in kg/m^3), zero for boundary particles.  The
-    cell list's arrays (``CellList``: start, ncx, ncz, zs, near, cell as ``reach``, capacity)
-    as the force pass takes them, and its column blocks in two phases, so that the sums are in
-    a fixed order (a resumed run repeats them bit for bit)."""
+    kg/m^3/s; or m, giving the density change in kg/m^3), zero for boundary particles; x, z (m),
+    mass (kg/m), kind per particle, ``h`` (m).  ``cells``: the
+    :class:`coastsph.sph.interaction.CellList` (start, ncx, ncz, zs, near, cell as the reach,
+    capacity) as the force pass takes it, and its column blocks in two phases, so that the sums
+    are in a fixed order (a resumed run repeats them bit for bit)."""
+    # parallel loops: arrays taken from the group by attribute before them (see
+    # GROUPS_IN_PARALLEL in coastsph.sph.interaction); the whole group goes to the serial
+    # _sweep_column, which only reads it
+    start = cells.start
+    ncx = cells.ncx
+    ncz = cells.ncz
+    capacity = cells.capacity
     alpha = 7.0 / (4.0 * math.pi * h * h)
     bounds = column_blocks(start, ncx, ncz, N_BLOCKS, kind)
     nb = bounds.shape[0] - 1
@@ -96,8 +111,7 @@ def add_transport_continuity(x, z, du, dw, mass, kind, start, ncx, ncz, zs, near
             c_first = bounds[k] if phase == 0 else bounds[k + 1] - 1
             c_end = bounds[k + 1] - 1 if phase == 0 else bounds[k + 1]
             for c in range(c_first, c_end):
-                _sweep_column(c, x, z, du, dw, mass, kind, start, ncz, ncx, zs, near, reach, h,
-                              alpha, drho, buf)
+                _sweep_column(c, x, z, du, dw, mass, kind, cells, h, alpha, drho, buf)
 
 
 @njit(parallel=True, cache=True)

@@ -45,6 +45,7 @@ from __future__ import annotations
 
 import math
 from functools import lru_cache
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit, prange
@@ -102,11 +103,55 @@ def _ratio(k, ck, sk_over_ck, Kf, CK, SK, h):
     return out
 
 
+class Modes(NamedTuple):
+    """The first-order modes of N components (:func:`first_order_modes`), as a pair's member
+    sees them: signed angular frequencies w (N,) (rad/s), wavenumbers k (N, modes+1) (complex,
+    1/m), surface potentials phi (N, modes+1) (complex, m^2/s, per unit amplitude), and
+    cosh(k h), sinh(k h) (N, modes+1) (complex, -)."""
+
+    w: np.ndarray
+    k: np.ndarray
+    phi: np.ndarray
+    cosh: np.ndarray
+    sinh: np.ndarray
+
+
+class Pairs(NamedTuple):
+    """Ordered pairs m of components: first member ii[m], second jj[m] (int64 indices), and the
+    free wavenumber kf[m] (1/m, signed as the pair's frequency) of the pair's frequency with
+    cosh(kf h), sinh(kf h) (-)."""
+
+    ii: np.ndarray
+    jj: np.ndarray
+    kf: np.ndarray
+    cosh: np.ndarray
+    sinh: np.ndarray
+
+
 @njit(cache=True, parallel=True)
-def _pairs_kernel(ii, jj, w, w2s, K, P, C, S, K2, P2, C2, S2, X, Kf, CK, SK, h, g, J):
-    """The pairs (ii[m], jj[m]) of :func:`_interaction`: first members' modes K, P with the
-    cosh/sinh C, S of K h; second members' (possibly conjugated) modes K2, P2, C2, S2 and
-    signed frequencies w2s; so the inner loops are arithmetic only."""
+def _pairs_kernel(pairs, first, second, X, h, g, J):
+    """The pairs of :func:`_interaction` (:class:`Pairs`): first members' modes ``first``,
+    second members' (possibly conjugated, with signed frequencies) modes ``second`` (both
+    :class:`Modes`), the first members' piston motions X (N,) (complex, per unit amplitude),
+    depth h (m), gravity g (m/s^2) and J evanescent modes; so the inner loops are arithmetic
+    only."""
+    # parallel loop: arrays taken from the groups by attribute (see GROUPS_IN_PARALLEL in
+    # coastsph.sph.interaction)
+    ii = pairs.ii
+    jj = pairs.jj
+    Kf = pairs.kf
+    CK = pairs.cosh
+    SK = pairs.sinh
+    w = first.w
+    K = first.k
+    P = first.phi
+    C = first.cosh
+    S = first.sinh
+    w2s = second.w
+    K2 = second.k
+    P2 = second.phi
+    C2 = second.cosh
+    S2 = second.sinh
     M = ii.shape[0]
     eta = np.zeros(M, np.complex128)
     x2 = np.zeros(M, np.complex128)
@@ -164,8 +209,9 @@ def _interaction(ii, jj, conj: bool, w, K, P, X, depth, g, J):
         w2, K2, P2, C2, S2 = -w, -np.conj(K), np.conj(P), np.conj(C), -np.conj(S)
     else:
         w2, K2, P2, C2, S2 = w, K, P, C, S
-    return _pairs_kernel(ii, jj, w, w2, K, P, C, S, K2, P2, C2, S2, X, Kf, np.cosh(Kf * depth),
-                         np.sinh(Kf * depth), float(depth), float(g), int(J))
+    pairs = Pairs(ii, jj, Kf, np.cosh(Kf * depth), np.sinh(Kf * depth))
+    return _pairs_kernel(pairs, Modes(w, K, P, C, S), Modes(w2, K2, P2, C2, S2), X,
+                         float(depth), float(g), int(J))
 
 
 def pair_transfer(w1: float, w2: float, depth: float, g: float = G, difference: bool = False,
