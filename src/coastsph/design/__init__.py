@@ -1,6 +1,7 @@
 """Design-manual predictions to set beside a simulation: EurOtop (2018) mean overtopping,
 individual volumes and run-up (:mod:`.eurotop`); Goda's (2000) wave pressures, force and moment
-on an upright wall, with Takahashi's impulsive coefficient (:mod:`.goda`); and the design answers of a run's report (:mod:`.report`)."""
+on an upright wall, with Takahashi's impulsive coefficient (:mod:`.goda`).  The design answers
+of a run's report, which set these beside the run, are :mod:`coastsph.app.report`."""
 
 from .eurotop import (Prediction, VolumeDistribution, breaker_parameter, discharge_uncertainty,
                       overtopping_smooth_slope, overtopping_vertical_wall, overtopping_volumes,
