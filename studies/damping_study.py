@@ -8,13 +8,16 @@ Two studies, each a set of runs that differ only in the density filter, XSPH and
 
     python studies/damping_study.py flat
     python studies/damping_study.py hsiao_lin
+
+Page: docs/validation/damping.md.
+Regenerate (from the project root): ``python studies/damping_study.py flat; python
+studies/damping_study.py hsiao_lin``.
 """
 
 from __future__ import annotations
 
 import sys
 import time
-from pathlib import Path
 
 
 from coastsph import load_case

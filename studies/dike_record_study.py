@@ -29,6 +29,11 @@ appends the rows to docs/validation/fidelity_data/dike_record_resolution.jsonl a
 runs' toe, run-up and overtopped-volume series to dike_record_resolution.png. ``crest`` tables,
 for a run with overtopping sections on the crest (``run --crest-sections``), the net
 and gross volume past each section, and appends those rows to the same file.
+
+Page: docs/validation/dike_resolution.md (rows in
+docs/validation/fidelity_data/dike_record_resolution.jsonl, figure dike_record_resolution.png).
+Regenerate (from the project root): ``python studies/dike_record_study.py run DX --out
+runs/dike_res, then python studies/dike_record_study.py table RUN_DIR ...``.
 """
 
 from __future__ import annotations

@@ -24,6 +24,9 @@ Every 0.1 s it records:
 
 It prints one JSON line and appends it to docs/validation/fidelity_data/dike_still.jsonl
 (each line: the options, the final values and the time series' largest values).
+
+Page: docs/design.md, "The built-in dike" (rows in docs/validation/fidelity_data/dike_still.jsonl).
+Regenerate (from the project root): ``python studies/dike_still_study.py --time 10``.
 """
 
 from __future__ import annotations
@@ -32,7 +35,6 @@ import argparse
 import json
 import math
 import time
-from pathlib import Path
 
 import numpy as np
 

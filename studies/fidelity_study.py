@@ -24,6 +24,10 @@ there, so an interrupted study continues):
 
     python studies/fidelity_study.py solitary --h 1.3 1.4 1.7 2.0 2.5 --res 10
     python studies/fidelity_study.py report            # the tables of fidelity.md
+
+Page: docs/validation/fidelity.md (rows in docs/validation/fidelity_data/).
+Regenerate (from the project root): ``python studies/fidelity_study.py <study> ..., then python
+studies/fidelity_study.py report``.
 """
 
 from __future__ import annotations

@@ -21,6 +21,11 @@ each other), then tables them. ``table`` writes each finished run's report
 (``coastsph report RUN --out RUN/report``), reads its design answers and probes, prints one row
 per run, appends the rows to docs/validation/fidelity_data/focused_resolution.jsonl and
 draws the runs' toe, run-up and overtopped-volume series to focused_resolution.png.
+
+Page: docs/validation/dike_resolution.md (rows in
+docs/validation/fidelity_data/focused_resolution.jsonl, figure focused_resolution.png).
+Regenerate (from the project root): ``python studies/focused_resolution_study.py run DX [DX ...]
+--out runs/focres, then ... table RUN_DIR ...``.
 """
 
 from __future__ import annotations

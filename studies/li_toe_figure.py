@@ -1,7 +1,11 @@
 """Figure of the near-bed instability at the Li et al. (2004) sea wall's toe (li_2004.md).
 
 Usage: python studies/li_toe_figure.py RUN_DIR OUT.png — reads RUN_DIR/vtk frames at
-t = 15.0, 15.3, 15.6 and 16.0 s and plots the fluid near the toe coloured by density."""
+t = 15.0, 15.3, 15.6 and 16.0 s and plots the fluid near the toe coloured by density.
+
+Page: the toe figure of docs/validation/li_2004.md.
+Regenerate (from the project root): ``python studies/li_toe_figure.py RUN_DIR OUT.png``.
+"""
 
 import sys
 from pathlib import Path

@@ -10,6 +10,11 @@ the file are skipped.
 
     python studies/overtopping_study.py run [VARIANT ...] --out runs/overtopping
     python studies/overtopping_study.py report --out docs/validation/fidelity_data
+
+Page: docs/validation/fidelity.md and docs/validation/packing.md (rows in
+docs/validation/fidelity_data/).
+Regenerate (from the project root): ``python studies/overtopping_study.py run --out
+runs/overtopping, then ... report --out docs/validation/fidelity_data``.
 """
 
 from __future__ import annotations

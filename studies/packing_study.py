@@ -20,6 +20,9 @@ A fluid that keeps its volume keeps the kernel sum at the carried density, about
 the kernel sum rises above it, the particles have packed closer than their mass says; the
 water they represent has shrunk by the same ratio, and the pressure does not know. Each frame
 adds a line to docs/validation/fidelity_data/packing.jsonl.
+
+Page: docs/validation/packing.md (rows in docs/validation/fidelity_data/packing.jsonl).
+Regenerate (from the project root): ``python studies/packing_study.py RUN_DIR [RUN_DIR ...]``.
 """
 
 from __future__ import annotations

@@ -30,6 +30,11 @@ largest elevation as the crest passes, before anything comes back from the slope
 front of the toe, the largest elevation there (lifted by the reflection of the wave's leading
 face); at the crest's start, the height the particles represent at t = 0.  Each run writes one
 JSON line to docs/validation/fidelity_data/runup.jsonl, with its run-up series.
+
+Page: docs/validation/runup.md (rows in docs/validation/fidelity_data/runup.jsonl, figure
+runup.png).
+Regenerate (from the project root): ``python studies/runup_study.py --spacing 0.025, then python
+studies/runup_study.py report``.
 """
 
 from __future__ import annotations

@@ -9,7 +9,10 @@ was given, and does a NewWave group come into focus where and when it was aimed?
    t = 12 s, with gauges every 0.25 m from 2.5 to 5.5 m: the largest crest at each gauge and
    its time.
 
-    python studies/sea_state_study.py            # writes sea_state_study.json here
+    python studies/sea_state_study.py            # writes docs/validation/sea_state_study.json
+
+Page: docs/validation/sea_states.md (its data: docs/validation/sea_state_study.json).
+Regenerate (from the project root): ``python studies/sea_state_study.py``.
 """
 
 from __future__ import annotations

@@ -12,14 +12,17 @@ first-order paddle's long wave is the bound one plus a free one that travels at 
 instead of the group velocity, so its amplitude changes along the flume; a second-order
 paddle's should follow the bound one.
 
-    python studies/second_order_study.py    # writes second_order_study.json + .png here
+    python studies/second_order_study.py    # writes docs/validation/second_order_study.json + .png
+
+Page: docs/validation/sea_states.md (its data and figure: docs/validation/second_order_study.json,
+.png).
+Regenerate (from the project root): ``python studies/second_order_study.py``.
 """
 
 from __future__ import annotations
 
 import json
 import sys
-from pathlib import Path
 
 import numpy as np
 from study_io import PAGES   # (this folder: the scripts run from it)

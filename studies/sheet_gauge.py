@@ -14,6 +14,12 @@ reads dry.
 
     python studies/sheet_gauge.py runs/hl1_dx0.01_h2 --case hsiao_lin_2010_case1 \
         --set spacing=0.01 --out docs/validation/hsiao_lin_2010_case1_dx0.01_h2.0
+
+Page: the sheet rows of docs/validation/fidelity.md and the report
+docs/validation/hsiao_lin_2010_case1_dx0.01_h2.0_sheet.
+Regenerate (from the project root): ``python studies/sheet_gauge.py RUN_DIR --case
+hsiao_lin_2010_case1 --set spacing=0.01 --out
+docs/validation/hsiao_lin_2010_case1_dx0.01_h2.0_sheet``.
 """
 
 from __future__ import annotations

@@ -15,6 +15,10 @@ the structure: the overtopped volume, the run-up gauge's series, and the sea at 
 ``OUT/<variant>`` (one at a time: two Numba runs on two cores slow each other), then tables them.
 ``table`` reads finished (or running) run folders' probes.csv, prints one row per run, and
 appends the rows to docs/validation/fidelity_data/tie_overtopping.jsonl.
+
+Page: docs/validation/packing.md (rows in docs/validation/fidelity_data/tie_overtopping.jsonl).
+Regenerate (from the project root): ``python studies/tie_overtopping_study.py run --out runs/tie_ot
+--end 25, then ... table RUN_DIR ...``.
 """
 
 from __future__ import annotations

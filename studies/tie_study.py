@@ -26,6 +26,9 @@ velocity and the shifting's share of continuity, ``physics.wall_continuity`` and
 It also applies the density filter once to the checkpoint's state and reports the mean change
 of the interior density per application, plain and mean-preserving.  Each change appends a line
 to docs/validation/fidelity_data/tie.jsonl.  Run it alone: it runs the model.
+
+Page: docs/validation/packing.md (rows in docs/validation/fidelity_data/tie.jsonl).
+Regenerate (from the project root): ``python studies/tie_study.py RUN_DIR CHECKPOINT``.
 """
 
 from __future__ import annotations

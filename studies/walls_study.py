@@ -12,6 +12,10 @@ docs/validation/fidelity_data/walls.jsonl:
   spacings, and the worst error relative to rho0 g level anywhere under water;
 - the gap: the mean distance of the lowest fluid row above the bed surface, in spacings;
 - the largest density step of a fluid particle next to a wall.
+
+Page: docs/validation/walls.md (rows in docs/validation/fidelity_data/walls.jsonl).
+Regenerate (from the project root): ``python studies/walls_study.py still [--set
+physics.boundary=mdbc ...]``.
 """
 
 from __future__ import annotations
@@ -19,7 +23,6 @@ from __future__ import annotations
 import argparse
 import json
 import time
-from pathlib import Path
 
 import numpy as np
 
