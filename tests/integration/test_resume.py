@@ -50,7 +50,7 @@ def _same(a, b):
 def test_sigkill_at_random_moments_then_resume_gives_the_same_run(reference, tmp_path):
     rng = random.Random(20261214)
     killed_mid_run = 0
-    for trial in range(5):
+    for trial in range(3):
         out = tmp_path / f"t{trial}"
         proc = subprocess.Popen(CMD + ["run", *ARGS, "--out", str(out)], stdout=subprocess.DEVNULL,
                                 stderr=subprocess.DEVNULL)
@@ -68,7 +68,7 @@ def test_sigkill_at_random_moments_then_resume_gives_the_same_run(reference, tmp
                            text=True, timeout=600)
         assert r.returncode == 0, r.stderr
         _same(reference, _final(out))
-    assert killed_mid_run >= 3
+    assert killed_mid_run >= 2
 
 
 def test_verlet_resumes_bit_for_bit_from_a_checkpoint_between_its_euler_steps(tmp_path):

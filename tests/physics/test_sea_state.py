@@ -6,7 +6,12 @@ Hm0 and Tp): the peak period within 5 % (measured: exact, 1.200 s at both gauges
 within 10 % (1.142 and 1.131 against 1.092 s), Hm0 within 20 % (measured 92 % and 83 % at 1.2
 and 2.4 m): at ten particles per depth the waves lose height on their way, the short ones
 more, as regular waves do (tests/physics/test_regular_waves.py).  The paddle's calibration
-on this run (coastsph calibrate) asks for more in every band the gauge measured."""
+on this run (coastsph calibrate) asks for more in every band the gauge measured.
+
+The run takes about two minutes, so the module is in the ``slow`` tier (``pytest -m slow``); the
+default tier runs the irregular paddle through tests/integration/test_resume.py (a second-order
+sea with absorption, resumed bit for bit) and the spectral analysis on made-up series
+(tests/unit/test_sea_states.py, test_design_report.py)."""
 
 from pathlib import Path
 
@@ -19,6 +24,8 @@ from coastsph.waves import spectrum
 from coastsph.waves.spectra import components
 
 CASE = Path(__file__).parents[1] / "data" / "cases" / "irregular_flat.toml"
+
+pytestmark = pytest.mark.slow
 
 
 @pytest.fixture(scope="module")

@@ -63,6 +63,7 @@ def test_profile_against_eq14(mls):
     assert abs(a.A_r - 1.0) < 0.25 and a.P_d < 0.4 and a.correlation > 0.9
 
 
+@pytest.mark.slow   # a second run (35 s): the former default's loss, against the default
 def test_the_kernel_support_keeps_the_height(mls):
     """With the former default h = 1.4 dx (about 25 neighbours) the crest loses more than a
     tenth of its height between 10 and 20 h0; with the default 2.0 dx (about 50) it keeps it,
