@@ -47,6 +47,7 @@ To add a pair term: write its pair function in :mod:`coastsph.sph.terms`, add it
 
 from __future__ import annotations
 
+import hashlib
 import math
 from dataclasses import dataclass
 from typing import NamedTuple
@@ -677,9 +678,33 @@ def build_interaction(options: Options | None = None) -> Interaction:
                     store_sps(a, 0.0, 0.0, 0.0, 0.0, rho[a], cs_dl2, ci_dl2, ntxx, ntxz, ntzz,
                               nnut)
 
+    _cache_by_options(force_pass, opts)
     built = Interaction(opts, force_pass, sps_pass if use_sps and not lagged_sps else None)
     _CACHE[opts] = built
     return built
+
+
+def _cache_by_options(kernel, opts: Options) -> None:
+    """Key ``kernel``'s on-disk cache by ``opts`` instead of by its closure's contents.
+
+    Numba keys a cached closure by a pickle of its cells.  ``force_pass`` closes over
+    ``sweep_column``, another compiled function, whose pickle carries a random per-process id
+    and the signatures compiled so far: the key never matched, so every new process compiled the
+    force pass again (about 5 s on 2 cores, each ``coastsph run``, sweep member and CLI test)
+    and appended one more entry to the cache index.  Every cell of ``force_pass`` (and of
+    ``sweep_column`` inside it) is a function of the options and of this module's code, so the
+    options name the compiled kernel exactly; numba still checks this file's time stamp, and the
+    bytecode hash stays in the key.
+    """
+    from numba.core.caching import FunctionCache
+
+    class _OptionsCache(FunctionCache):
+        def _index_key(self, sig, codegen):
+            digest = hashlib.sha256(self._py_func.__code__.co_code).hexdigest()
+            return (sig, codegen.magic_tuple(),
+                    (digest, hashlib.sha256(repr(opts).encode()).hexdigest()))
+
+    kernel._cache = _OptionsCache(kernel.py_func)
 
 
 @njit(parallel=True, cache=True)
