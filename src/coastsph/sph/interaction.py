@@ -687,9 +687,9 @@ def build_interaction(options: Options | None = None) -> Interaction:
 def _cache_by_options(kernel, opts: Options) -> None:
     """Key ``kernel``'s on-disk cache by ``opts`` instead of by its closure's contents.
 
-    Numba keys a cached closure by a pickle of its cells.  ``force_pass`` closes over
-    ``sweep_column``, another compiled function, whose pickle carries a random per-process id
-    and the signatures compiled so far: the key never matched, so every new process compiled the
+    Numba keys a cached closure by a serialisation of its cells.  ``force_pass`` closes over
+    ``sweep_column``, another compiled function, whose serialised form carries a random
+    per-process id and the signatures compiled so far: the key never matched, so every new process compiled the
     force pass again (about 5 s on 2 cores, each ``coastsph run``, sweep member and CLI test)
     and appended one more entry to the cache index.  Every cell of ``force_pass`` (and of
     ``sweep_column`` inside it) is a function of the options and of this module's code, so the
