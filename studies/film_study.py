@@ -1,0 +1,86 @@
+"""Thin films at rest on a bed: does the wall hold up a film 1, 2 or 3 particles deep?
+
+A closed tank 0.6 m long with water ``n`` spacings deep (n = 1, 2, 3, ...), built at rest with
+its hydrostatic density and not settled; one force evaluation, and for the fluid row next to
+the bed (away from the side walls, 0.1 < x < 0.5 m) the vertical acceleration a_z (m/s^2: 0 is
+equilibrium, -g is free fall), with the branch each bed particle's ghost took under mDBC
+(``inside``: 1 the first-order extrapolation, 0.5 Shepard, 0 no fluid, rho0) and the bed's
+first-layer pressure (Pa) beside rho0 g (level - z).  Each row is one JSON line appended to
+docs/validation/fidelity_data/films.jsonl.
+
+    python studies/film_study.py [--spacing 0.02] [--depths 1 2 3 5] [--set physics.boundary=dbc ...]
+
+Page: docs/validation/walls.md (rows in docs/validation/fidelity_data/films.jsonl).
+Regenerate (from the project root): ``python studies/film_study.py`` and ``python
+studies/film_study.py --set physics.boundary=dbc``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+import numpy as np
+
+from coastsph.case.build import build
+from coastsph.case.load import apply_override, validate_case
+from coastsph.sph.particles import FLUID
+from study_io import PAGES, append_rows      # (this folder: the scripts run from it)
+
+OUT = PAGES / "fidelity_data" / "films.jsonl"
+G = 9.81
+
+
+def film(spacing: float, rows: int, sets) -> dict:
+    """One film ``rows`` particles deep: the bottom fluid row's a_z and the bed's state."""
+    data = {"name": "film", "spacing": spacing, "end_time": 1.0,
+            "flume": {"length": 0.6, "height": 0.3},
+            "water": {"level": rows * spacing, "settle_time": 0.0},
+            "physics": {"boundary": "mdbc"}}
+    for s in sets:
+        apply_override(data, s)
+    b = build(validate_case(data), settle=False)
+    m = b.model
+    m._sort(m.half)          # the cell lists, as the first step makes them
+    p = m.particles
+    F = m.compute_forces(p)
+    fl = p.kind == FLUID
+    mid = (p.x > 0.1) & (p.x < 0.5)
+    bottom = fl & mid & (p.z < spacing)
+    az = F.az[bottom]
+    row = {"spacing": spacing, "rows": rows, "sets": list(sets),
+           "boundary": m.physics.boundary, "fluid_in_bottom_row": int(bottom.sum()),
+           "az_mean": float(az.mean()), "az_min": float(az.min()), "az_max": float(az.max()),
+           "az_mean_over_g": float(az.mean() / G),
+           # every row's mean a_z, bottom first (the top row of any film reads about -1.6 m/s^2
+           # at 0.02 m: the free surface's truncated support, under either boundary)
+           "az_rows": [float(F.az[fl & mid & (p.z > k * spacing) & (p.z < (k + 1) * spacing)]
+                             .mean()) for k in range(rows)]}
+    bed = (p.kind != FLUID) & mid & (p.z < 0.0) & (p.z > -spacing)
+    P = m.pressure()
+    lv = b.geometry.represented_level
+    ref = m.physics.rho0 * m.physics.gravity * (lv - p.z[bed])
+    row["bed_pressure_pa"] = float(np.mean(P[bed]))
+    row["bed_hydrostatic_pa"] = float(np.mean(ref))
+    if m.physics.boundary == "mdbc":
+        state = np.asarray(m._mdbc_state)[bed]
+        row["bed_branches"] = {str(k): int(np.sum(state == k)) for k in (1.0, 0.5, 0.0)}
+    return row
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--spacing", type=float, default=0.02)
+    ap.add_argument("--depths", type=int, nargs="*", default=[1, 2, 3, 5])
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    ap.add_argument("--no-save", action="store_true")
+    a = ap.parse_args()
+    rows = [film(a.spacing, n, a.set) for n in a.depths]
+    for r in rows:
+        print(json.dumps(r))
+    if not a.no_save:
+        append_rows(OUT, rows)
+
+
+if __name__ == "__main__":
+    main()
