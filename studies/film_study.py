@@ -4,8 +4,8 @@ A closed tank 0.6 m long with water ``n`` spacings deep (n = 1, 2, 3, ...), buil
 its hydrostatic density and not settled; one force evaluation, and for the fluid row next to
 the bed (away from the side walls, 0.1 < x < 0.5 m) the vertical acceleration a_z (m/s^2: 0 is
 equilibrium, -g is free fall), with the branch each bed particle's ghost took under mDBC
-(``inside``: 1 the first-order extrapolation, 0.5 Shepard, 0 no fluid, rho0) and the bed's
-first-layer pressure (Pa) beside rho0 g (level - z).  Each row is one JSON line appended to
+(``inside``: 1 the first-order extrapolation, 0.5 Shepard, 0 no fluid, rho0) and the
+pressure (Pa) of each of the bed's wall layers beside rho0 g (level - z).  Each row is one JSON line appended to
 docs/validation/fidelity_data/films.jsonl.
 
     python studies/film_study.py [--spacing 0.02] [--depths 1 2 3 5] [--set physics.boundary=dbc ...]
@@ -56,15 +56,17 @@ def film(spacing: float, rows: int, sets) -> dict:
            # at 0.02 m: the free surface's truncated support, under either boundary)
            "az_rows": [float(F.az[fl & mid & (p.z > k * spacing) & (p.z < (k + 1) * spacing)]
                              .mean()) for k in range(rows)]}
-    bed = (p.kind != FLUID) & mid & (p.z < 0.0) & (p.z > -spacing)
     P = m.pressure()
     lv = b.geometry.represented_level
-    ref = m.physics.rho0 * m.physics.gravity * (lv - p.z[bed])
-    row["bed_pressure_pa"] = float(np.mean(P[bed]))
-    row["bed_hydrostatic_pa"] = float(np.mean(ref))
-    if m.physics.boundary == "mdbc":
-        state = np.asarray(m._mdbc_state)[bed]
-        row["bed_branches"] = {str(k): int(np.sum(state == k)) for k in (1.0, 0.5, 0.0)}
+    state = np.asarray(getattr(m, "_mdbc_state", np.zeros(m.n)))   # (mDBC only)
+    row["layers"] = []
+    for k in range(m.physics.boundary_layers):      # the bed's wall layers, the first first
+        lay = (p.kind != FLUID) & mid & (p.z < -k * spacing) & (p.z > -(k + 1) * spacing)
+        ref = m.physics.rho0 * m.physics.gravity * (lv - p.z[lay])
+        entry = {"pressure_pa": float(np.mean(P[lay])), "hydrostatic_pa": float(np.mean(ref))}
+        if m.physics.boundary == "mdbc":
+            entry["branches"] = {str(v): int(np.sum(state[lay] == v)) for v in (1.0, 0.5, 0.0)}
+        row["layers"].append(entry)
     return row
 
 
