@@ -26,3 +26,11 @@ def test_a_second_process_compiles_nothing():
     env = dict(os.environ, NUMBA_DEBUG_CACHE="1")
     _saved(env)                       # the first may compile (and save) what is not cached yet
     assert _saved(env) == []
+
+
+def test_each_option_set_has_cache_files_of_its_own():
+    # two sweep workers compiling different option sets at once must not write the same file
+    from coastsph.sph.interaction import Options, build_interaction
+    a = build_interaction(Options()).force_pass._cache._cache_file
+    b = build_interaction(Options(xsph=False)).force_pass._cache._cache_file
+    assert a._index_path != b._index_path

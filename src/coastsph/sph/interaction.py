@@ -442,7 +442,6 @@ def build_interaction(options: Options | None = None) -> Interaction:
                     dwdz += g4
             store_sps(a, dudx, dudz, dwdx, dwdz, rho[a], cs_dl2, ci_dl2, txx, txz, tzz, nut)
 
-    @njit(cache=True, error_model="numpy", fastmath=True)
     def sweep_column(c, pa, pres, tau, cells, prm, out, grad, buf):
         """Every pair whose lower-indexed member is stored in column ``c``: the pairs inside
         column ``c`` (b > a) and those with column ``c + 1``.  Each pair's contribution is added
@@ -617,7 +616,8 @@ def build_interaction(options: Options | None = None) -> Interaction:
                     gzx[a] += g3a
                     gzz[a] += g4a
 
-    @njit(parallel=True, cache=True, error_model="numpy", fastmath=True)
+    sweep_column = njit(cache=True, error_model="numpy", fastmath=True)(_named(sweep_column, opts))
+
     def force_pass(pa, pres, tau, cells, prm, out, grad):
         kind = pa.kind
         u = pa.u
@@ -678,10 +678,23 @@ def build_interaction(options: Options | None = None) -> Interaction:
                     store_sps(a, 0.0, 0.0, 0.0, 0.0, rho[a], cs_dl2, ci_dl2, ntxx, ntxz, ntzz,
                               nnut)
 
+    force_pass = njit(parallel=True, cache=True, error_model="numpy",
+                      fastmath=True)(_named(force_pass, opts))
     _cache_by_options(force_pass, opts)
     built = Interaction(opts, force_pass, sps_pass if use_sps and not lagged_sps else None)
     _CACHE[opts] = built
     return built
+
+
+def _named(func, opts: Options):
+    """``func`` with its qualified name tagged by ``opts``.  Numba names a compiled function's
+    symbols (its parallel regions' too) after it and a counter of the process that compiled it:
+    two option sets' force passes compiled in different processes could then carry the same
+    names, and when both were loaded from the cache into one process the second ran the first's
+    parallel region (tests/unit/test_terms.py caught it: the lagged SPS gradient read zero).
+    The tag also gives each option set cache files of its own."""
+    func.__qualname__ = f"{func.__qualname__}_{hashlib.sha256(repr(opts).encode()).hexdigest()[:12]}"
+    return func
 
 
 def _cache_by_options(kernel, opts: Options) -> None:
@@ -689,22 +702,31 @@ def _cache_by_options(kernel, opts: Options) -> None:
 
     Numba keys a cached closure by a serialisation of its cells.  ``force_pass`` closes over
     ``sweep_column``, another compiled function, whose serialised form carries a random
-    per-process id and the signatures compiled so far: the key never matched, so every new process compiled the
-    force pass again (about 5 s on 2 cores, each ``coastsph run``, sweep member and CLI test)
-    and appended one more entry to the cache index.  Every cell of ``force_pass`` (and of
-    ``sweep_column`` inside it) is a function of the options and of this module's code, so the
-    options name the compiled kernel exactly; numba still checks this file's time stamp, and the
-    bytecode hash stays in the key.
+    per-process id and the signatures compiled so far: the key never matched, so every new
+    process compiled the force pass again (about 5 s on 2 cores, each ``coastsph run``, sweep
+    member and CLI test) and appended one more entry to the cache index.  Every cell of
+    ``force_pass`` (and of ``sweep_column`` inside it) is a function of the options and of this
+    module's code, so the options name the compiled kernel exactly; numba still checks this
+    file's time stamp, and the bytecode hash stays in the key.  Each option set has cache files
+    of its own (its name is tagged, :func:`_named`), so that processes compiling different
+    option sets at once (a sweep's workers) never write the same file.  Should numba's cache
+    internals change, the kernel keeps numba's own cache (correct, compiled in every process).
     """
-    from numba.core.caching import FunctionCache
+    try:
+        from numba.core.caching import FunctionCache
+    except ImportError:   # pragma: no cover - numba moved its cache classes
+        return
+    tag = hashlib.sha256(repr(opts).encode()).hexdigest()
 
     class _OptionsCache(FunctionCache):
         def _index_key(self, sig, codegen):
             digest = hashlib.sha256(self._py_func.__code__.co_code).hexdigest()
-            return (sig, codegen.magic_tuple(),
-                    (digest, hashlib.sha256(repr(opts).encode()).hexdigest()))
+            return (sig, codegen.magic_tuple(), (digest, tag))
 
-    kernel._cache = _OptionsCache(kernel.py_func)
+    try:
+        kernel._cache = _OptionsCache(kernel.py_func)
+    except (AttributeError, TypeError):   # pragma: no cover - numba changed its internals
+        return
 
 
 @njit(parallel=True, cache=True)
