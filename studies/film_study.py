@@ -9,6 +9,11 @@ pressure (Pa) of each of the bed's wall layers beside rho0 g (level - z).  Each 
 docs/validation/fidelity_data/films.jsonl.
 
     python studies/film_study.py [--spacing 0.02] [--depths 1 2 3 5] [--set physics.boundary=dbc ...]
+    python studies/film_study.py --scan       # the wall pressure that would hold each film
+
+``--scan`` (dynamic boundary, whose wall densities the force pass does not rewrite): every wall
+particle is given s times its hydrostatic pressure, s = 0.8 ... 1.6, and the bottom row's a_z is
+recorded for each s, with the s at which it would be zero.
 
 Page: docs/validation/walls.md (rows in docs/validation/fidelity_data/films.jsonl).
 Regenerate (from the project root): ``python studies/film_study.py`` and ``python
@@ -70,14 +75,39 @@ def film(spacing: float, rows: int, sets) -> dict:
     return row
 
 
+def scan(spacing: float, rows: int, scales=(0.8, 1.0, 1.2, 1.4, 1.6)) -> dict:
+    """The bottom row's a_z with every wall particle at ``scale`` times its hydrostatic
+    pressure, for each scale, and the scale that would balance it (interpolated)."""
+    data = {"name": "film", "spacing": spacing, "end_time": 1.0,
+            "flume": {"length": 0.6, "height": 0.3},
+            "water": {"level": rows * spacing, "settle_time": 0.0},
+            "physics": {"boundary": "dbc"}}
+    b = build(validate_case(data), settle=False)
+    m = b.model
+    m._sort(m.half)
+    p = m.particles
+    ph = m.physics
+    wall = p.kind != FLUID
+    hydro = ph.rho0 * ph.gravity * np.maximum(b.geometry.represented_level - p.z[wall], 0.0)
+    bottom = (p.kind == FLUID) & (p.x > 0.1) & (p.x < 0.5) & (p.z < spacing)
+    az = []
+    for sc in scales:
+        p.rho[wall] = ph.rho0 * (sc * hydro / m.B + 1.0) ** (1.0 / ph.gamma)   # Tait, inverted
+        az.append(float(m.compute_forces(p).az[bottom].mean()))
+    balance = float(np.interp(0.0, az, scales)) if np.all(np.diff(az) > 0) else None
+    return {"spacing": spacing, "rows": rows, "scan": "wall pressure / hydrostatic",
+            "scales": list(scales), "az": az, "balancing_scale": balance}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--spacing", type=float, default=0.02)
     ap.add_argument("--depths", type=int, nargs="*", default=[1, 2, 3, 5])
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     ap.add_argument("--no-save", action="store_true")
+    ap.add_argument("--scan", action="store_true", help="the wall pressure that holds each film")
     a = ap.parse_args()
-    rows = [film(a.spacing, n, a.set) for n in a.depths]
+    rows = [scan(a.spacing, n) if a.scan else film(a.spacing, n, a.set) for n in a.depths]
     for r in rows:
         print(json.dumps(r))
     if not a.no_save:
