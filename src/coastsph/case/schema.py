@@ -27,7 +27,7 @@ from ..probes.points import PressureConfig as PressureProbe  # noqa: F401
 from ..probes.points import VelocityConfig as VelocityProbe  # noqa: F401
 from ..probes.structures import ForceConfig as ForceProbe  # noqa: F401
 from ..probes.structures import OvertoppingConfig as OvertoppingProbe  # noqa: F401
-from ..sph.settings import PhysicsParams, TimeParams, sound_speed  # noqa: F401 (re-export)
+from ..sph.settings import PhysicsParams, TimeParams
 from ..wavemakers import WAVEMAKER_CONFIG_UNION, WaveMakerConfig  # noqa: F401 (re-export)
 
 _f = param  # the field helper (coastsph.config.param) under its short local name

@@ -693,8 +693,13 @@ def _named(func, opts: Options):
     names, and when both were loaded from the cache into one process the second ran the first's
     parallel region (tests/unit/test_terms.py caught it: the lagged SPS gradient read zero).
     The tag also gives each option set cache files of its own."""
-    func.__qualname__ = f"{func.__qualname__}_{hashlib.sha256(repr(opts).encode()).hexdigest()[:12]}"
+    func.__qualname__ = f"{func.__qualname__}_{_options_tag(opts)[:12]}"
     return func
+
+
+def _options_tag(opts: Options) -> str:
+    """A digest that names an option set in the cache (the same in every process)."""
+    return hashlib.sha256(repr(opts).encode()).hexdigest()
 
 
 def _cache_by_options(kernel, opts: Options) -> None:
@@ -716,7 +721,7 @@ def _cache_by_options(kernel, opts: Options) -> None:
         from numba.core.caching import FunctionCache
     except ImportError:   # pragma: no cover - numba moved its cache classes
         return
-    tag = hashlib.sha256(repr(opts).encode()).hexdigest()
+    tag = _options_tag(opts)
 
     class _OptionsCache(FunctionCache):
         def _index_key(self, sig, codegen):

@@ -262,9 +262,11 @@ class Model:
         if self.physics.boundary == "mdbc":
             self._mdbc_state = np.zeros(n)   # per wall particle: 1 first order, 0.5 Shepard, 0 dry
             # the velocities the force pass sees under mDBC: continuity's, the viscous terms'
-            self._mdbc_u, self._mdbc_w, self._mdbc_vu, self._mdbc_vw = np.zeros((4, n))
+            from .mdbc import WallVelocities
+            self._mdbc_vel = WallVelocities(*np.zeros((4, n)))
         if self.physics.shifting != "none":
-            self._shift = (np.zeros(n), np.zeros(n), np.zeros(n))   # sx, sz (m), div r (-)
+            from .shifting import ShiftArrays
+            self._shift = ShiftArrays(np.zeros(n), np.zeros(n), np.zeros(n))   # sx, sz (m), div r
         self._verlet_euler = True  # Verlet: the next step is the Euler-like one (no step before)
         self.sort_x = None        # positions (m) at the last cell sort; None: sort before use
         self.sort_z = None
@@ -397,11 +399,11 @@ class Model:
         force pass uses in continuity and in the viscous terms, a
         :class:`coastsph.sph.mdbc.WallVelocities` (u, w, uv, wv: the fluid's own; the walls'
         see :mod:`coastsph.sph.mdbc`)."""
-        from .mdbc import WallVelocities, mdbc_update
+        from .mdbc import mdbc_update
         if s is self.particles and self._stale(s):
             self._sort(self.half)
         ph = self.physics
-        vel = WallVelocities(self._mdbc_u, self._mdbc_w, self._mdbc_vu, self._mdbc_vw)
+        vel = self._mdbc_vel
         mdbc_update(ParticleArrays.of(s), s.gx, s.gz, self.cells, self.h, ph.rho0,
                     {"no-slip": 0, "free-slip": 1, "wall": 2}[ph.wall_slip], self._mdbc_state,
                     vel, ph.wall_continuity == "wall")
@@ -412,14 +414,14 @@ class Model:
         step just taken.  With ``physics.shifting_continuity`` the density change the shift
         makes goes to the Verlet state of the step before (``prev``) too, so that both of the
         leapfrog's interleaved densities carry it."""
-        from .shifting import ShiftArrays, apply_shifts, shifts
+        from .shifting import apply_shifts, shifts
         p = self.particles
         if self._stale(p):
             self._sort(self.half)
         ph = self.physics
-        sx, sz, div = self._shift
+        sx, sz = self._shift.sx, self._shift.sz
         shifts(ParticleArrays.of(p), self.cells, self.h, self.spacing,
-               ph.shifting_coefficient * dt, ph.shifting_surface, ShiftArrays(sx, sz, div))
+               ph.shifting_coefficient * dt, ph.shifting_surface, self._shift)
         if not ph.shifting_continuity:
             apply_shifts(p.x, p.z, sx, sz)
             return
