@@ -28,29 +28,32 @@ import json
 import numpy as np
 
 from coastsph.case.build import build
-from coastsph.case.load import apply_override, validate_case
 from coastsph.sph.particles import FLUID
 from study_io import PAGES, append_rows      # (this folder: the scripts run from it)
+from walls_study import tank_case
 
 OUT = PAGES / "fidelity_data" / "films.jsonl"
 G = 9.81
 
 
-def film(spacing: float, rows: int, sets) -> dict:
-    """One film ``rows`` particles deep: the bottom fluid row's a_z and the bed's state."""
-    data = {"name": "film", "spacing": spacing, "end_time": 1.0,
-            "flume": {"length": 0.6, "height": 0.3},
-            "water": {"level": rows * spacing, "settle_time": 0.0},
-            "physics": {"boundary": "mdbc"}}
-    for s in sets:
-        apply_override(data, s)
-    b = build(validate_case(data), settle=False)
+def _film(spacing: float, rows: int, sets):
+    """The tank 0.6 m long with a film ``rows`` spacings deep (``sets``: overrides), built at
+    rest and sorted into its cells as the first step sorts it; and the mask of the middle of
+    the tank (0.1 < x < 0.5 m, away from the side walls)."""
+    b = build(tank_case(spacing, 0.6, rows * spacing, sets, height=0.3), settle=False)
     m = b.model
     m._sort(m.half)          # the cell lists, as the first step makes them
     p = m.particles
+    return b, (p.x > 0.1) & (p.x < 0.5)
+
+
+def film(spacing: float, rows: int, sets) -> dict:
+    """One film ``rows`` particles deep: the bottom fluid row's a_z and the bed's state."""
+    b, mid = _film(spacing, rows, ["physics.boundary=mdbc", *sets])
+    m = b.model
+    p = m.particles
     F = m.compute_forces(p)
     fl = p.kind == FLUID
-    mid = (p.x > 0.1) & (p.x < 0.5)
     bottom = fl & mid & (p.z < spacing)
     az = F.az[bottom]
     row = {"spacing": spacing, "rows": rows, "sets": list(sets),
@@ -78,18 +81,13 @@ def film(spacing: float, rows: int, sets) -> dict:
 def scan(spacing: float, rows: int, scales=(0.8, 1.0, 1.2, 1.4, 1.6)) -> dict:
     """The bottom row's a_z with every wall particle at ``scale`` times its hydrostatic
     pressure, for each scale, and the scale that would balance it (interpolated)."""
-    data = {"name": "film", "spacing": spacing, "end_time": 1.0,
-            "flume": {"length": 0.6, "height": 0.3},
-            "water": {"level": rows * spacing, "settle_time": 0.0},
-            "physics": {"boundary": "dbc"}}
-    b = build(validate_case(data), settle=False)
+    b, mid = _film(spacing, rows, ["physics.boundary=dbc"])
     m = b.model
-    m._sort(m.half)
     p = m.particles
     ph = m.physics
     wall = p.kind != FLUID
     hydro = ph.rho0 * ph.gravity * np.maximum(b.geometry.represented_level - p.z[wall], 0.0)
-    bottom = (p.kind == FLUID) & (p.x > 0.1) & (p.x < 0.5) & (p.z < spacing)
+    bottom = (p.kind == FLUID) & mid & (p.z < spacing)
     az = []
     for sc in scales:
         p.rho[wall] = ph.rho0 * (sc * hydro / m.B + 1.0) ** (1.0 / ph.gamma)   # Tait, inverted

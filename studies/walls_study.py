@@ -46,9 +46,11 @@ def _set(d: dict, key: str, value: str):
     d[last] = v
 
 
-def tank_case(spacing, length, depth, sets, slope=None):
+def tank_case(spacing, length, depth, sets, slope=None, height=None):
+    """A closed tank ``length`` long (m) holding still water ``depth`` deep (m), ``height`` high
+    (m; default 1.5 depth), not settled; ``sets``: KEY=VALUE overrides."""
     d = {"name": "tank", "spacing": spacing, "end_time": 1.0,
-         "flume": {"length": length, "height": 1.5 * depth},
+         "flume": {"length": length, "height": 1.5 * depth if height is None else height},
          "water": {"level": depth, "settle_time": 0.0}}
     if slope is not None:
         # a 1:slope beach rising from x = length/3 to above the water (the tilted tank)
