@@ -4,7 +4,11 @@ Runs the built-in dam break with and without the MLS filter at a chosen spacing 
 ``docs/validation/dambreak_front.png`` and ``dambreak_front.md`` (RMS errors, unshifted and after
 one fitted release delay; the laboratory gate takes a finite time to lift).
 
-    python validation/dambreak_front.py --dx 0.02
+    python studies/dambreak_front.py --dx 0.02
+
+Page: docs/validation/dambreak_front.md (with its figure dambreak_front.png), and the
+dambreak table of docs/validation.md.
+Regenerate (from the project root): ``python studies/dambreak_front.py --dx 0.02``.
 """
 
 from __future__ import annotations
@@ -17,8 +21,8 @@ import numpy as np
 
 from coastsph import load_case
 from coastsph.app.runner import run_case
+from study_io import PAGES, ROOT   # (this folder: the scripts run from it)
 
-ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "tests" / "data" / "dam_break"
 G = 9.81
 
@@ -40,7 +44,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--dx", type=float, default=0.02)
     ap.add_argument("--end-time", type=float, default=0.7)
-    ap.add_argument("--out", type=Path, default=ROOT / "docs" / "validation")
+    ap.add_argument("--out", type=Path, default=PAGES)
     a = ap.parse_args(argv)
     a.out.mkdir(parents=True, exist_ok=True)
     fronts, walls = {}, {}
