@@ -23,8 +23,7 @@ def main(argv=None) -> int:
     ap.add_argument("--steps", type=int, default=300)
     a = ap.parse_args(argv)
     import numpy as np
-    from coastsph.case import build
-    from coastsph import load_case
+    from coastsph import build, load_case
     case = load_case(a.case, a.set)
     t0 = time.perf_counter()
     m = build(case).model

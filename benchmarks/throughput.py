@@ -76,7 +76,7 @@ START_AT: list[float] = []   # --start-at: wall-clock time (time.time()) to star
 
 
 def run_one(n_target: int, steps: int, warmup: int, lagged: bool) -> dict:
-    from coastsph.case import build
+    from coastsph import build
     dx = spacing_for(n_target, lagged)
     rss0 = _rss_bytes()
     model = build(_case(dx, lagged), check=False).model
@@ -102,7 +102,7 @@ def run_one(n_target: int, steps: int, warmup: int, lagged: bool) -> dict:
 def fresh_model(case):
     """A freshly built model of ``case`` whose loops are compiled: a 5-step warm-up on a copy
     first, so that compilation stays out of the timing."""
-    from coastsph.case import build
+    from coastsph import build
     warm = build(case, check=False).model
     for _ in range(5):
         warm.step(warm.stable_dt())

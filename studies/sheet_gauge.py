@@ -51,8 +51,7 @@ def main(argv=None) -> None:
     ap.add_argument("--set", action="append", default=[], help="override, as coastsph --set")
     a = ap.parse_args(argv)
     import xarray as xr
-    from coastsph.case import build
-    from coastsph import load_case
+    from coastsph import build, load_case
     from coastsph.sph.particles import FLUID
     from coastsph.output.plotting import read_frame, vtk_frames
     from coastsph.probes import ProbeContext

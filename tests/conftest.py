@@ -19,8 +19,7 @@ import copy
 
 import pytest
 
-from coastsph.case import build
-from coastsph import load_case
+from coastsph import build, load_case
 
 
 def _key(spacing, overrides):

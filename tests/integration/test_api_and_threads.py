@@ -8,8 +8,7 @@ import textwrap
 import numpy as np
 import pytest
 
-from coastsph import Simulation, load_case
-from coastsph.case import build
+from coastsph import Simulation, build, load_case
 from coastsph.simulation.loop import BlowUpError
 from coastsph.case.geometry import fluid_block, piston, tank
 from coastsph.sph.model import Domain, Model

@@ -54,8 +54,7 @@ def test_validate_unfinished_reports_a_blown_up_run_as_far_as_it_got(tmp_path):
 
 
 def test_every_builtin_case_builds_and_runs_a_few_steps():
-    from coastsph import Simulation, load_case
-    from coastsph.case import build
+    from coastsph import Simulation, build, load_case
     from coastsph.case.load import builtin_cases
     for name in builtin_cases():
         c = load_case(name, ["spacing=0.04" if name != "dambreak" else "spacing=0.1"])

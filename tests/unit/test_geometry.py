@@ -6,8 +6,7 @@ import numpy as np
 import pytest
 import shapely
 
-from coastsph.case import build
-from coastsph import load_case
+from coastsph import build, load_case
 from coastsph.case.load import validate_case
 from coastsph.config.errors import ConfigError
 from coastsph.config.bed import _trapezoid_points

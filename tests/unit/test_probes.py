@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from coastsph.case import build
+from coastsph import build
 from coastsph.case.load import validate_case
 from coastsph.sph.particles import FLUID
 from coastsph.probes import ProbeContext, ProbeRecorder, make_probes

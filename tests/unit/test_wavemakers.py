@@ -108,7 +108,7 @@ def test_no_still_water_no_wavemaker():
 
 
 def test_paddle_particles_replace_the_left_wall():
-    from coastsph.case import build
+    from coastsph import build
     from coastsph.case.geometry import PADDLE_GROUP
     from coastsph.sph.particles import FLUID, MOVING
     c = validate_case({**BASE, "wavemaker": {"wave": "regular", "height": 0.03, "period": 1.2}})
