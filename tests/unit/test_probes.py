@@ -199,7 +199,9 @@ def _tank(**over):
          "water": {"level": 0.3},
          "probes": [{"type": "pressure", "name": "bed", "x": 0.3, "z": 0.005,
                      "method": "corrected"},
-                    {"type": "pressure", "name": "bed_shepard", "x": 0.3, "z": 0.005},
+                    {"type": "pressure", "name": "bed_shepard", "x": 0.3, "z": 0.005,
+                     "method": "shepard"},
+                    {"type": "pressure", "name": "bed_carried", "x": 0.3, "z": 0.0},
                     {"type": "pressure", "name": "side", "x": 0.0, "z": 0.1,
                      "sensor_size": 0.04, "method": "corrected"}]}
     d.update(over)
@@ -209,7 +211,8 @@ def _tank(**over):
 def test_corrected_pressure_reads_the_wall_across_a_gap():
     # the gap a dynamic boundary holds under moving water, made here by removing the two fluid
     # rows above the bed: the corrected interpolation extrapolates the hydrostatic field to the
-    # wall, the Shepard average of the water above reads low
+    # wall, the Shepard average of the water above reads low; the carried pressure (the
+    # default) carries each particle's pressure down to the bed itself
     b = build(_tank(water={"level": 0.3, "settle_time": 0.0}), settle=False)
     m = b.model
     p = m.particles
@@ -219,6 +222,7 @@ def test_corrected_pressure_reads_the_wall_across_a_gap():
     ref = RHO * G * (lv - 0.005)
     assert s["bed"][0] == pytest.approx(ref, rel=0.005)
     assert s["bed_shepard"][0] < 0.98 * ref
+    assert s["bed_carried"][0] == pytest.approx(RHO * G * lv, rel=0.002)
 
 
 def test_pressure_half_a_spacing_above_the_bed_in_still_water():
@@ -230,6 +234,7 @@ def test_pressure_half_a_spacing_above_the_bed_in_still_water():
     lv = b.geometry.represented_level
     for name in ("bed", "bed_shepard"):
         assert s[name][0] == pytest.approx(RHO * G * (lv - 0.005), rel=0.02), name
+    assert s["bed_carried"][0] == pytest.approx(RHO * G * lv, rel=0.02)   # (dbc: +1.0 %)
     assert s["side"][0] == pytest.approx(RHO * G * (lv - 0.1), rel=0.02)
 
 

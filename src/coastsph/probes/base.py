@@ -136,8 +136,17 @@ class ProbeContext:
         return extrapolate_corrected(tx, tz, px, pz, self.particles, s["p"], self.cells, self.h,
                                      self.alpha, full_support)
 
+    def carried_pressure(self, px, pz) -> tuple[np.ndarray, np.ndarray]:
+        """The fluid volume fraction S and the carried pressure (Pa) at the points: each fluid
+        particle's pressure carried to the point along gravity, sum_b V_b W [p_b + rho_b g (z_b
+        - z)] / S, as the mDBC wall particles take theirs (0 where S is 0)."""
+        s = self.interpolate(px, pz)
+        num = s[:, 1] + self.model.physics.gravity * s[:, 4]
+        return s[:, 0], num / np.where(s[:, 0] > 0, s[:, 0], 1.0)
+
     def interpolate(self, px, pz) -> np.ndarray:
-        """(n, 4): fluid volume fraction S and S-weighted sums of p, u, w at the points."""
+        """(n, 5): fluid volume fraction S and S-weighted sums of p, u, w and rho (z_b - z)
+        at the points (:func:`coastsph.probes.kernels.interpolate_fluid`)."""
         from .kernels import interpolate_fluid
         s = self.sorted
         return interpolate_fluid(np.ascontiguousarray(px, dtype=float),

@@ -21,9 +21,11 @@ from ..sph.terms.viscosity import laminar_pair
 @njit(parallel=True, cache=True)
 def interpolate_fluid(px, pz, pa, p, cells, h, alpha):
     """At each point (px, pz) (m): S = sum_b V_b W (the fluid volume fraction, V_b = m_b/rho_b)
-    and the sums sum_b V_b W f_b for f = p, u, w, over fluid particles b only; ``pa``
-    (ParticleArrays), ``p`` (Pa) and ``cells`` (CellList) as in the module, ``h`` (m),
-    ``alpha`` the Wendland normalisation (1/m^2).  Returns (n, 4)."""
+    and the sums sum_b V_b W f_b for f = p, u, w, and for f = rho_b (z_b - pz) (the mass above
+    the point, to carry each particle's pressure down to it along gravity: the 'carried'
+    pressure), over fluid particles b only; ``pa`` (ParticleArrays), ``p`` (Pa) and ``cells``
+    (CellList) as in the module, ``h`` (m), ``alpha`` the Wendland normalisation (1/m^2).
+    Returns (n, 5)."""
     x = pa.x
     z = pa.z
     u = pa.u
@@ -38,7 +40,7 @@ def interpolate_fluid(px, pz, pa, p, cells, h, alpha):
     ncx = cells.ncx
     ncz = cells.ncz
     n = px.shape[0]
-    out = np.zeros((n, 4))
+    out = np.zeros((n, 5))
     inv = 1.0 / cell
     r2max = 4.0 * h * h
     for i in prange(n):
@@ -47,6 +49,7 @@ def interpolate_fluid(px, pz, pa, p, cells, h, alpha):
         s1 = 0.0
         s2 = 0.0
         s3 = 0.0
+        s4 = 0.0
         for cx in range(cx0, cx1):
             col = cx * ncz
             for b in range(cell_start[col + cz0], cell_start[col + cz1]):
@@ -62,10 +65,12 @@ def interpolate_fluid(px, pz, pa, p, cells, h, alpha):
                 s1 += vw * p[b]
                 s2 += vw * u[b]
                 s3 += vw * w[b]
+                s4 -= vw * rho[b] * dz
         out[i, 0] = s0
         out[i, 1] = s1
         out[i, 2] = s2
         out[i, 3] = s3
+        out[i, 4] = s4
     return out
 
 

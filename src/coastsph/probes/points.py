@@ -14,8 +14,9 @@ from .base import AtPointConfig, Probe, Variable
 DRY = 0.1  # below this fluid volume fraction a point counts as dry (Shepard, velocity)
 FULL_SUPPORT = 0.9  # 'wall': below this share of the support filled by fluid and walls the node
                     # is at a surface or front, and its Shepard value is used (as mDBC's ghosts)
-DRY_CORRECTED = 0.02  # the same for the corrected pressure: a wall point in the gap the dynamic
-                      # boundary holds (water 1 h away) has a fraction of about 0.05-0.1
+DRY_CORRECTED = 0.02  # the same for the corrected and carried pressures: a wall point in the gap
+                      # the dynamic boundary holds (water 1 h away) has a fraction of about
+                      # 0.05-0.1, one under a film one particle deep about 0.25
 
 
 class PressureConfig(AtPointConfig):
@@ -25,13 +26,18 @@ class PressureConfig(AtPointConfig):
     type: Literal["pressure"] = "pressure"
     x: float = param(..., "m", "x of the point")
     z: float = param(..., "m", "z of the point")
-    method: Literal["shepard", "corrected", "wall"] = param(
-        "shepard", "-", "'shepard': sum V W p / sum V W over fluid (reads low, or dry, in the "
-        "gap the dynamic boundary holds at a wall); 'corrected': first-order (Liu & Liu 2006) "
+    method: Literal["carried", "shepard", "corrected", "wall"] = param(
+        "carried", "-", "'carried' (the default): sum V W [p + rho g (z_b - z)] / sum V W over "
+        "fluid, each particle's pressure carried to the point along gravity, as the mDBC walls "
+        "take theirs (physics.wall_pressure = 'carried'): on a wall it reads the water against "
+        "it, a film one particle deep included, and under the dynamic boundary it carries the "
+        "pressure across the gap of about h that boundary holds; 'shepard': sum V W p / sum V W "
+        "over fluid (reads low, or dry, at a wall: the pressure at the centroid of the "
+        "particles around the point); 'corrected': first-order (Liu & Liu 2006) "
         "interpolation, exact for a linear field across that gap but it amplifies particle "
         "noise (Buchner P1: noise 0.33 rho g H against 0.04); 'wall': for a point on or near a "
         "wall, the first-order pressure and gradient at a node wall_distance out along the "
-        "wall normal, extrapolated back to the point (as the mDBC ghost nodes do)")
+        "wall normal, extrapolated back to the point (as the extrapolated mDBC ghost nodes do)")
     wall_distance: float | None = param(
         None, "m", "method = 'wall': how far from the wall, along its normal, the pressure is "
         "read before it is extrapolated to the point; unset: h under physics.boundary = 'mdbc' "
@@ -51,13 +57,13 @@ class VelocityConfig(AtPointConfig):
 
 class PressureProbe(Probe):
     """Gauge pressure at the point (or the mean over the sensor face) from the fluid particles:
-    'corrected' solves sum_b V_b [W, W_x, W_z] (p_b - p - r_pb . grad p) = 0 for p (first order,
+    'carried' is sum_b V_b W [p_b + rho_b g (z_b - z)] / sum_b V_b W; 'corrected' solves sum_b V_b [W, W_x, W_z] (p_b - p - r_pb . grad p) = 0 for p (first order,
     Liu & Liu 2006); 'shepard' is sum_b V_b W p_b / sum_b V_b W; 'wall' is the corrected
     pressure and gradient at a node out along the nearest wall's normal (``wall_distance``
     from the wall, or at the point if that is farther), p_n + (r - r_n) . grad p_n, the
     extrapolation the mDBC ghost nodes make for the wall particles' density.  0 Pa where dry
-    (fluid fraction sum_b V_b W below 0.1 at the point or node, or 0.02 for 'corrected', which
-    extrapolates across a gap of about h)."""
+    (fluid fraction sum_b V_b W below 0.1 at the point or node, or 0.02 for 'corrected' and
+    'carried', which reach across a gap of about h)."""
 
     config_model = PressureConfig
 
@@ -90,7 +96,10 @@ class PressureProbe(Probe):
 
     def sample(self, ctx):
         px, pz = self.points
-        if self.config.method == "shepard":
+        if self.config.method == "carried":
+            frac, val = ctx.carried_pressure(px, pz)
+            wet = frac >= DRY_CORRECTED
+        elif self.config.method == "shepard":
             s = ctx.interpolate(px, pz)
             val = s[:, 1] / np.where(s[:, 0] > 0, s[:, 0], 1.0)
             wet = s[:, 0] >= DRY

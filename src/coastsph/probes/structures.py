@@ -29,9 +29,9 @@ class ForceConfig(ProbeConfig):
     structure: str = param(..., "-", "name of the structure ('flume' for the flume walls and bed)")
     method: Literal["particles", "pressure"] = param(
         "particles", "-", "'particles': the reaction to the pair forces the structure's boundary "
-        "particles exert on the fluid (as DualSPHysics); 'pressure': the wall pressure a 'wall' "
-        "pressure probe reads (read along the wall normal, extrapolated to the wall) integrated "
-        "over the wetted outline every half spacing, fixed structures only")
+        "particles exert on the fluid (as DualSPHysics); 'pressure': the wall pressure a pressure probe "
+        "on the wall reads with its default method ('carried') integrated over the wetted "
+        "outline every half spacing, fixed structures only")
     moment_about: tuple[float, float] | None = param(
         None, "m", "point (x, z) about which the overturning moment is taken; default the "
         "structure's landward heel (its largest x at its lowest z; for 'flume' and 'paddle' the "
@@ -162,7 +162,7 @@ class StructureForce(Probe):
     """Force per metre width (N/m) of the water on a structure: the reaction to the pressure and
     laminar viscous pair forces its boundary particles exert on the fluid (as DualSPHysics'
     force gauges), or with method = 'pressure' the wall pressure integrated over its wetted
-    outline (the pressure a 'wall' pressure probe on the wall reads); and the overturning
+    outline (the pressure a default, 'carried', pressure probe on the wall reads); and the overturning
     moment of that load about the structure's heel (or ``moment_about``)."""
 
     config_model = ForceConfig
@@ -178,20 +178,15 @@ class StructureForce(Probe):
                       else heel(built, config.structure))
         self.gid = built.geometry.groups[config.structure]
         if config.method == "pressure":
-            from .points import wall_distance
             self.points, self.normals, self.lengths = wetted_outline(built, config.structure)
-            d = wall_distance(None, built)
-            self.nodes = (self.points[:, 0] + d * self.normals[:, 0],
-                          self.points[:, 1] + d * self.normals[:, 1])
 
     def sample(self, ctx):
         if self.config.method == "pressure":
-            from .points import DRY, FULL_SUPPORT
+            from .points import DRY_CORRECTED
             if self.lengths.size == 0:
                 return (0.0, 0.0, 0.0)
-            s = ctx.interpolate_corrected(*self.nodes, self.points[:, 0], self.points[:, 1],
-                                          full_support=FULL_SUPPORT)
-            p = np.where(s[:, 0] >= DRY, s[:, 1], 0.0) * self.lengths
+            frac, carried = ctx.carried_pressure(self.points[:, 0], self.points[:, 1])
+            p = np.where(frac >= DRY_CORRECTED, carried, 0.0) * self.lengths
             # the water pushes against the wall: along minus the normal into the water
             fx, fz = -p * self.normals[:, 0], -p * self.normals[:, 1]
             return (float(np.sum(fx)), float(np.sum(fz)),
