@@ -38,6 +38,8 @@ def test_run_builtin_case_writes_netcdf_vtk_png_and_plot_draws_them(tmp_path):
     assert s["stop_reason"] == "stop_time" and abs(s["time_s"] - 0.1) < 1e-12
     assert s["steps"] > 0 and s["dt_max_s"] <= s["h"] / s["c0"]
     assert s["coastsph_version"] and s["resolved_case"]["spacing"] == 0.05
+    # fluid inside walls is counted at every output (none here)
+    assert s["fluid_inside_walls_max"] == 0 and s["fluid_inside_walls_first"] is None
     assert (out / "case.toml").read_text().count("spacing = 0.05") == 1
     assert len((out / "dt.csv").read_text().splitlines()) == s["steps"] + 1
     assert "stop: stop_time" in (out / "run.log").read_text()

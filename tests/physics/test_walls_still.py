@@ -24,7 +24,7 @@ G = 9.81
 
 def _tank(boundary):
     probes = []
-    for meth in ("shepard", "wall"):
+    for meth in ("carried", "shepard", "wall"):
         for name, x, z in (("bed_half", 0.3, 0.5 * DX), ("bed", 0.3, 0.0), ("side", 0.0, 0.1)):
             probes.append({"type": "pressure", "name": f"{meth}_{name}", "x": x, "z": z,
                            "method": meth})
@@ -86,16 +86,20 @@ def test_mdbc_wall_pressure_is_hydrostatic_at_every_depth(mdbc):
     print(f"\nmDBC wall pressure: {errs.size} wall particles, error {errs.min():+.4f} to "
           f"{errs.max():+.4f} of rho g d")
     assert errs.size > 40
-    assert np.abs(errs).max() < 0.01
+    # measured -1.5 % to +0.9 % at depths over 2 spacings with the Riemann term (physics.
+    # wall_riemann: the ringing's velocities load the walls), within 1 % without it; the
+    # dynamic boundary is off by 10 % (docs/validation/walls.md section 8.2)
+    assert np.abs(errs).max() < 0.02
 
 
 def test_mdbc_water_stays_still(mdbc):
-    # the no-slip velocity in continuity (before) set the water circulating: 3.5 m/s at 2 s.
-    # Measured now 0.017 m/s (1 % of sqrt(g d)), against 0.002 m/s under the dynamic boundary:
-    # a slow circulation along the side walls, docs/validation/walls.md
+    # the no-slip velocity in continuity (before issue 16) set the water circulating: 3.5 m/s
+    # at 2 s; the mirrored velocity (before issue 35) 0.017 m/s at 1 s and 0.05 m/s at 4 s.
+    # With the wall's own velocity in continuity, measured 0.008 m/s at 4 s
+    # (docs/validation/walls.md section 8)
     *_, vmax = mdbc
     print(f"\nmDBC still tank: largest speed {vmax:.4f} m/s")
-    assert vmax < 0.015 * math.sqrt(G * DEPTH)
+    assert vmax < 0.005
 
 
 def test_dbc_wall_pressure_is_not_hydrostatic(dbc):
@@ -119,6 +123,22 @@ def test_wall_probe_reads_hydrostatic_next_to_the_bed(which, request):
         assert abs(got / ref - 1) < 0.02, (name, got, ref)
         assert min(reads[f"wall_{name}"]) > 0.5 * ref     # never 0 ("dry") under water
     print(f"\n{which} 'wall' probe:", ", ".join(out))
+
+
+@pytest.mark.parametrize("which, tol", [("mdbc", 0.01), ("dbc", 0.02)])
+def test_the_default_probe_reads_hydrostatic_on_every_wall(which, tol, request):
+    # 'carried' (the default method): each fluid particle's pressure carried to the point
+    # along gravity; on the bed, half a spacing above it and on a side wall, under either
+    # boundary (under the dynamic boundary it carries the pressure across the gap)
+    _, lv, _, reads, _ = request.getfixturevalue(which)
+    out = []
+    for name, z in (("bed_half", 0.5 * DX), ("bed", 0.0), ("side", 0.1)):
+        ref = 1000 * G * (lv - z)
+        got = float(np.mean(reads[f"carried_{name}"]))
+        out.append(f"{name} {got / ref - 1:+.4f}")
+        assert abs(got / ref - 1) < tol, (name, got, ref)
+        assert min(reads[f"carried_{name}"]) > 0.5 * ref
+    print(f"\n{which} 'carried' probe:", ", ".join(out))
 
 
 def test_shepard_probe_reads_low_on_the_bed_under_dbc(dbc):

@@ -1,7 +1,8 @@
-"""mDBC (coastsph.sph.mdbc): ghost nodes mirrored across the wall, the first-order extrapolation
-that gives the wall particles the fluid's hydrostatic density, and the two wall velocities
-(continuity: mirrored; viscous terms: physics.wall_slip).  The still tank itself is in
-tests/physics/test_walls_still.py."""
+"""mDBC (coastsph.sph.mdbc): ghost nodes mirrored across the wall, the wall density carried
+from the fluid around each wall particle (the default) or extrapolated from its ghost node, the
+wall's acceleration, the two wall velocities (continuity; viscous terms: physics.wall_slip) and
+the count of fluid inside walls.  The still tank itself is in tests/physics/test_walls_still.py,
+thin films in tests/physics/test_films.py."""
 
 import numpy as np
 import pytest
@@ -15,8 +16,16 @@ TANK = {"name": "tank", "spacing": 0.01, "end_time": 0.1, "flume": {"length": 0.
         "water": {"level": 0.3, "settle_time": 0.0}, "physics": {"boundary": "mdbc"}}
 
 
+EXTRAPOLATED = {**TANK, "physics": {"boundary": "mdbc", "wall_pressure": "extrapolated"}}
+
+
 @pytest.fixture(scope="module")
 def tank():
+    return build(validate_case(EXTRAPOLATED), settle=False)
+
+
+@pytest.fixture(scope="module")
+def carried():
     return build(validate_case(TANK), settle=False)
 
 
@@ -103,11 +112,13 @@ def _uniform_flow_over_the_bed(**physics):
 
 @pytest.mark.parametrize("slip", ["no-slip", "free-slip", "wall"])
 def test_continuity_sees_the_mirrored_velocity_the_viscous_terms_the_slip(slip):
-    # a uniform flow over the bed: continuity must see it mirrored in the bed (tangential
+    # (physics.wall_continuity = "mirrored") a uniform flow over the bed: continuity must see
+    # it mirrored in the bed (tangential
     # kept, normal reversed: an impermeable wall, no spurious divergence); the viscous terms
     # 2 u_wall - u_g under no-slip, the mirrored velocity under free-slip; 'wall' gives both
     # the wall's own velocity (zero)
-    p, (uc, wc, uv, wv), bed = _uniform_flow_over_the_bed(wall_slip=slip)
+    p, (uc, wc, uv, wv), bed = _uniform_flow_over_the_bed(wall_slip=slip,
+                                                          wall_continuity="mirrored")
     fl = p.kind == FLUID
     assert np.all(uc[fl] == p.u[fl]) and np.all(uv[fl] == p.u[fl])
     if slip == "wall":
@@ -146,34 +157,176 @@ def test_near_the_free_surface_the_ghost_is_not_extrapolated(tank):
     assert np.all(m._mdbc_state[deep] == 1.0)
 
 
-def test_wall_guard_puts_fluid_back_out_of_the_bed_and_leaves_resting_water(tank):
-    from coastsph.sph.mdbc import GUARD_DISTANCE, wall_guard
-    m = tank.model
+def test_carried_wall_pressure_is_hydrostatic_in_every_wet_wall_particle(carried):
+    # each fluid neighbour's pressure carried to the wall particle along g: every wall particle
+    # that sees water - all three bed layers, the side walls up to the surface, where the
+    # extrapolated rule fell back to a Shepard value or rho0 - reads rho g (level - z)
+    m = carried.model
+    p = m.particles
+    m.apply_mdbc(p)
+    P = m.pressure()
+    lv = carried.geometry.represented_level
+    wall = p.kind != FLUID
+    wet = m._mdbc_state == 1.0
+    from scipy.spatial import cKDTree
+    fl = p.kind == FLUID
+    sees = np.asarray(cKDTree(np.c_[p.x[fl], p.z[fl]]).query(np.c_[p.x, p.z])[0]) < 2 * m.h
+    under = wall & (p.z < lv)
+    assert np.array_equal(wet[under], sees[under]) and wet[under].mean() > 0.95
+    under &= wet          # (deep corner particles, beyond 2h of any fluid, take rho0)
+    ref = 1000 * 9.81 * (lv - p.z[under])
+    assert np.abs(P[under] - ref).max() < 0.002 * 1000 * 9.81 * lv
+    # wall particles above the water that see it carry its pressure up: less, not below 0
+    above = wall & wet & (p.z > lv)
+    assert above.any() and np.all(P[above] >= 0) and np.all(P[above] < 1000 * 9.81 * 0.04)
+    dry = wall & (p.z > lv + 0.05)
+    assert np.all(p.rho[dry] == 1000.0) and np.all(m._mdbc_state[dry] == 0.0)
+
+
+def test_carried_pressure_follows_the_wall_acceleration(carried):
+    # water pushed by a wall accelerating at a (m/s^2) into it has dp/dx = -rho a: a left
+    # wall given that acceleration (the kernel takes it per group) must read the field
+    # p = rho g (level - z) + rho a (x_r - x) continued into the wall
+    from coastsph.sph.interaction import ParticleArrays
+    from coastsph.sph.mdbc import WallLoad, WallVelocities, carried_update
+    m = carried.model
+    p = m.particles.copy()
+    m._sort(m.half)
+    p = m.particles.copy()
+    lv = carried.geometry.represented_level
+    a = 30.0
+    fl = p.kind == FLUID
+    target = 1000 * 9.81 * (lv - p.z) + 1000 * a * (0.6 - p.x)
+    p.rho[fl] = 1000 * (target[fl] / m.B + 1) ** (1 / 7)
+    ng = int(p.group.max()) + 1
+    ax = np.full(ng, a)
+    vel = WallVelocities(*np.zeros((4, m.n)))
+    state = np.zeros(m.n)
+    carried_update(ParticleArrays.of(p), p.group, p.gx, p.gz, m.cells, m.h,
+                   WallLoad(m.B, 1000.0, 7.0, 9.81, ax, np.zeros(ng)), 0, state, vel, True)
+    P = m.pressure(p.rho)
+    left = (p.kind != FLUID) & (p.x < 0) & (p.z > 0.02) & (p.z < lv - 0.02)
+    assert left.sum() > 30
+    err = np.abs(P[left] - target[left]).max()
+    assert err < 0.002 * target[left].max()
+    # the same wall at rest reads the hydrostatic part only: the acceleration's share is real
+    carried_update(ParticleArrays.of(p), p.group, p.gx, p.gz, m.cells, m.h,
+                   WallLoad(m.B, 1000.0, 7.0, 9.81, np.zeros(ng), np.zeros(ng)), 0, state, vel,
+                   True)
+    assert np.abs(m.pressure(p.rho)[left] - target[left]).max() > 20 * err
+
+
+def test_a_piston_wall_acceleration_is_its_motion_s():
+    # the paddle's acceleration comes from its motion (central difference of the velocity):
+    # a regular-wave piston X(t) = X0 sin(w t) (after the ramp) has a = -w^2 X(t)
+    d = {**TANK, "flume": {"length": 2.0, "height": 0.45},
+         "wavemaker": {"type": "piston", "wave": "regular", "height": 0.02, "period": 1.0,
+                       "ramp_periods": 0}}
+    b = build(validate_case(d), settle=False)
+    m = b.model
+    p = m.particles
+    pad = p.kind == MOVING
+    gid = int(p.group[pad][0])
+    motion = m.motions[gid]
+    for t in (0.3, 0.55, 0.8):
+        m.apply_motions(p, t)
+        ax, az = m.wall_accelerations(p)
+        e = 1e-6
+        u1 = motion.state(t + e, p.xref[pad][:1], p.zref[pad][:1])[2][0]
+        u0 = motion.state(t - e, p.xref[pad][:1], p.zref[pad][:1])[2][0]
+        assert ax[gid] == pytest.approx((u1 - u0) / (2 * e), rel=1e-3, abs=1e-6)
+        assert abs(ax[gid]) > 0.01 and az[gid] == 0.0
+        assert np.all(ax[np.arange(ax.size) != gid] == 0.0)
+
+
+def test_fluid_inside_walls_is_counted_and_resting_water_is_not(carried):
+    geo = carried.geometry
+    p = carried.model.particles.copy()
+    assert geo.fluid_inside_walls(p).size == 0
+    dx = carried.model.spacing
+    fl = np.nonzero(p.kind == FLUID)[0]
+    bottom = fl[(p.z[fl] < dx) & (p.x[fl] > 0.2) & (p.x[fl] < 0.4)]
+    side = fl[(p.x[fl] > 0.6 - dx) & (p.z[fl] > 0.1) & (p.z[fl] < 0.2)]
+    p.z[bottom[0]] = -0.1 * dx              # just through the bed
+    p.x[side[0]] = 0.6 + 0.3 * dx           # through the right wall
+    idx = geo.fluid_inside_walls(p)
+    assert sorted(idx) == sorted([bottom[0], side[0]])
+    d = dict(zip(idx, geo.depth_inside_walls(p, idx)))
+    assert d[bottom[0]] == pytest.approx(0.1 * dx) and d[side[0]] == pytest.approx(0.3 * dx)
+
+
+def test_fluid_behind_the_moving_piston_face_is_inside_it():
+    d = {**TANK, "flume": {"length": 2.0, "height": 0.45},
+         "wavemaker": {"type": "piston", "wave": "regular", "height": 0.02, "period": 1.0,
+                       "ramp_periods": 0}}
+    b = build(validate_case(d), settle=False)
+    m = b.model
+    p = m.particles
+    pad = p.kind == MOVING
+    m.apply_motions(p, 0.25)                # the piston forward, into the water that has not moved
+    fl = np.nonzero(p.kind == FLUID)[0]
+    ahead = fl[p.x[fl] < p.x[pad].max() + 0.5 * m.spacing]
+    assert ahead.size > 10 and sorted(b.geometry.fluid_inside_walls(p)) == sorted(ahead)
+    m.apply_motions(p, 0.75)                # the piston back: none inside
+    assert float(np.mean(p.x[pad] - p.xref[pad])) < -0.005
+    assert b.geometry.fluid_inside_walls(p).size == 0
+    face = p.x[pad].max()
+    near = fl[np.argsort(p.x[fl])[:3]]      # the fluid nearest the paddle
+    q = p.copy()
+    q.x[near] = face - 0.2 * m.spacing      # behind the face where it is now
+    assert sorted(b.geometry.fluid_inside_walls(q)) == sorted(near)
+
+
+def test_no_penetration_stops_the_motion_into_the_wall_not_the_particle(carried):
+    # a particle closer than dx/4 to the bed and moving into it loses that velocity (relative
+    # to the wall's), keeps its position and its velocity along the wall; one moving away, and
+    # the water resting dx/2 above the bed, are untouched
+    from coastsph.sph.nopenetration import NO_PENETRATION_DISTANCE, stop_approach
+    m = carried.model
+    m._sort(m.half)
     p = m.particles.copy()
     dx = m.spacing
     fl = np.nonzero(p.kind == FLUID)[0]
     bottom = fl[(p.z[fl] < dx) & (p.x[fl] > 0.2) & (p.x[fl] < 0.4)]
-    assert bottom.size > 5 and np.allclose(p.z[bottom], 0.5 * dx)
-    a, b_ = bottom[0], bottom[1]
-    p.z[a], p.w[a], p.u[a] = -0.7 * dx, -0.3, 0.2        # went through the bed, still going down
-    p.z[b_], p.w[b_] = 0.05 * dx, 0.4                    # too close, moving away: keep its w
-    z0, w0 = p.z.copy(), p.w.copy()
-    from coastsph.sph.neighbours import sort_by_cell
-    order, cs = sort_by_cell(p.x, p.z, m.grid)
-    q = p.copy()
-    q.permute(order)
-    inv = np.argsort(order)
-    g = m.grid
-    um, wm = q.u.copy(), q.w.copy()     # the Verlet state of the step before
-    moved = wall_guard(q.x, q.z, q.u, q.w, q.kind, q.gx, q.gz, cs, g.xmin, g.zmin, g.cell,
-                       g.ncx, g.ncz, dx, um, wm)
-    # a moved particle's next leap starts from its new velocity
-    assert np.array_equal(um[inv], q.u[inv]) and np.array_equal(wm[inv], q.w[inv])
-    z1, w1, u1 = q.z[inv], q.w[inv], q.u[inv]
-    assert moved == 2
-    assert z1[a] == pytest.approx(GUARD_DISTANCE * dx) and abs(w1[a]) < 1e-12 and u1[a] == pytest.approx(0.2)
-    assert z1[b_] == pytest.approx(GUARD_DISTANCE * dx) and w1[b_] == 0.4
-    # everything else, the water resting dx/2 above the bed included, untouched
+    a, c = bottom[0], bottom[3]
+    p.z[a], p.u[a], p.w[a] = 0.1 * dx, 0.2, -0.3        # close, going in
+    p.z[c], p.w[c] = 0.2 * dx, 0.4                      # close, going out
+    z0, u0, w0 = p.z.copy(), p.u.copy(), p.w.copy()
+    um, wm = p.u.copy(), p.w.copy()
+    assert NO_PENETRATION_DISTANCE * dx > 0.2 * dx
+    n = stop_approach(p.x, p.z, p.u, p.w, p.kind, p.gx, p.gz, m.cells, dx, um, wm)
+    assert n >= 1
+    assert p.w[a] == pytest.approx(0.0, abs=1e-12) and p.u[a] == pytest.approx(0.2)
+    assert um[a] == p.u[a] and wm[a] == p.w[a]
+    assert np.array_equal(p.z, z0)                       # no position is changed
     rest = np.ones(p.z.size, bool)
-    rest[[a, b_]] = False
-    assert np.array_equal(z1[rest], z0[rest]) and np.array_equal(w1[rest], w0[rest])
+    rest[a] = False
+    assert np.array_equal(p.w[rest], w0[rest]) and np.array_equal(p.u[rest], u0[rest])
+
+
+@pytest.mark.parametrize("w", [-0.2, 0.1])
+def test_the_wall_carries_the_riemann_pressure_of_water_moving_at_it(w):
+    # physics.wall_riemann: water moving at the bed at speed v_n loads it with
+    # p + rho c0 v_n (the linearised solid-wall Riemann problem), away from it with less
+    b = build(validate_case(TANK), settle=False)
+    m = b.model
+    m._sort(m.half)
+    p = m.particles
+    rest = m.pressure().copy()
+    m.apply_mdbc(p)
+    still = m.pressure()
+    fl = p.kind == FLUID
+    p.w[fl] = w
+    m.apply_mdbc(p)
+    moving = m.pressure()
+    bed = (p.kind != FLUID) & (p.z < 0) & (p.x > 0.1) & (p.x < 0.5)
+    expected = 1000 * m.c0 * (-w)          # the bed's normal points up: w < 0 runs at it
+    assert bed.sum() > 30 and np.allclose(rest[fl], moving[fl])
+    assert np.allclose(moving[bed] - still[bed], expected, rtol=0.02)
+    off = build(validate_case({**TANK, "physics": {"boundary": "mdbc", "wall_riemann": False}}),
+                settle=False).model
+    off._sort(off.half)
+    q = off.particles
+    q.w[q.kind == FLUID] = w
+    off.apply_mdbc(q)
+    assert np.allclose(off.pressure()[bed], still[bed], rtol=1e-9)

@@ -38,19 +38,17 @@ def _offset_drift(model, steps=150, dt=2e-4):
      True),
     (("physics.xsph_eps=0", 'physics.shifting="fickian"', "physics.shifting_continuity=true",
       'time.scheme="verlet"'), True),
-    (("physics.xsph_eps=0", 'physics.boundary="mdbc"', "physics.wall_guard=false"), False),
-    (("physics.xsph_eps=0", 'physics.boundary="mdbc"', "physics.wall_guard=false",
-      'physics.wall_continuity="wall"'), True),
-    (("physics.xsph_eps=0.5", 'physics.boundary="mdbc"', "physics.wall_guard=false",
-      'physics.wall_continuity="wall"', 'physics.shifting="fickian"',
+    (("physics.xsph_eps=0", 'physics.boundary="mdbc"', 'physics.wall_continuity="mirrored"'), False),
+    (("physics.xsph_eps=0", 'physics.boundary="mdbc"'), True),
+    (("physics.xsph_eps=0.5", 'physics.boundary="mdbc"', 'physics.shifting="fickian"',
       "physics.shifting_continuity=true", "physics.xsph_continuity=true"), True),
 ])
 def test_continuity_keeps_density_tied_to_thekernel_sum(dambreak_model, overrides, tied):
     """Without a filter, the carried density follows the kernel sum exactly (the continuity
     equation is its time derivative) unless the particles move in a way continuity does not
     see: with XSPH velocities, by shifts, or (under mDBC) past walls whose velocity continuity
-    takes as the mirrored flow's; each remedy puts the tie back (the wall guard, which moves
-    particles too, is off here)."""
+    takes as the mirrored flow's (``physics.wall_continuity = "mirrored"``); each remedy puts
+    the tie back."""
     m = dambreak_model(0.05, "end_time=0.05", 'physics.density_filter="none"', *overrides)
     d = np.abs(_offset_drift(m))
     if tied:

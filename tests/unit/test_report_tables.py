@@ -38,13 +38,13 @@ def test_numerics_line_names_the_density_ties():
     """A report's numerics line says which of the four density ties a run used."""
     from coastsph.sph.settings import PhysicsParams
     from coastsph.app.validate import numerics
-    plain = numerics(PhysicsParams(boundary="mdbc", shifting="fickian"))
+    plain = numerics(PhysicsParams(boundary="mdbc", shifting="fickian",
+                                   wall_continuity="mirrored"))
     assert "mean-preserving" not in plain and "in continuity" not in plain
-    assert "own velocity" not in plain
+    assert "continuity with the mirrored flow" in plain and "(carried pressure)" in plain
     tied = numerics(PhysicsParams(boundary="mdbc", shifting="fickian", xsph_continuity=True,
-                                  filter_mean_preserving=True, wall_continuity="wall",
-                                  shifting_continuity=True))
+                                  filter_mean_preserving=True, shifting_continuity=True))
     assert "(mean-preserving)" in tied
     assert "XSPH 0.5 (in continuity too)" in tied
     assert "fickian shifting (in continuity too)" in tied
-    assert "continuity with the wall's own velocity" in tied
+    assert "mirrored" not in tied

@@ -6,7 +6,7 @@ import json
 import math
 import shutil
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -29,6 +29,7 @@ class RunResult:
     folder: Path | None
     probes: ProbeRecorder
     snapshots: dict            # image time -> (x, z, p, kind) copies
+    walls: dict = field(default_factory=dict)   # fluid inside walls (WallWatch.summary)
 
     @property
     def model(self):
@@ -68,6 +69,53 @@ def hydrostatic_scale(built: Built) -> float:
     """Colour-scale top for pressure pictures: rho0 g h0 (Pa)."""
     ph = built.case.physics
     return ph.rho0 * ph.gravity * built.depth
+
+
+class WallWatch:
+    """Counts, at every output, the fluid particles found inside a wall
+    (:meth:`coastsph.case.geometry.FlumeGeometry.fluid_inside_walls`): nothing puts water back
+    out of a wall, so this must stay 0.  The run summary keeps the most at one output, the
+    number of outputs with any, the deepest behind a wall surface (m) and the first found
+    (time s, x m, z m); run.log a line for the first output with any."""
+
+    def __init__(self, geometry, log=None):
+        self.geometry = geometry
+        self.log = log
+        self.most = 0
+        self.outputs = 0
+        self.deepest = 0.0
+        self.first: list | None = None
+
+    def __call__(self, sim) -> None:
+        m = sim.model
+        idx = self.geometry.fluid_inside_walls(m.particles)
+        if idx.size == 0:
+            return
+        self.most = max(self.most, int(idx.size))
+        self.outputs += 1
+        self.deepest = max(self.deepest, float(self.geometry.depth_inside_walls(m.particles,
+                                                                                idx).max()))
+        if self.first is None:
+            p = m.particles
+            i = idx[0]
+            self.first = [m.time, float(p.x[i]), float(p.z[i])]
+            if self.log is not None:
+                self.log.write(f"fluid inside a wall: {idx.size} particle(s) at t = {m.time:.6g} "
+                               f"s, the first at x = {p.x[i]:.4g} m, z = {p.z[i]:.4g} m\n")
+
+    def summary(self) -> dict:
+        return {"fluid_inside_walls_max": self.most, "fluid_inside_walls_outputs": self.outputs,
+                "fluid_inside_walls_deepest_m": self.deepest,
+                "fluid_inside_walls_first": self.first}
+
+    def get_state(self) -> dict:
+        return self.summary()
+
+    def set_state(self, st: dict) -> None:
+        self.most = int(st.get("fluid_inside_walls_max", 0))
+        self.outputs = int(st.get("fluid_inside_walls_outputs", 0))
+        self.deepest = float(st.get("fluid_inside_walls_deepest_m", 0.0))
+        self.first = st.get("fluid_inside_walls_first")
 
 
 def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: bool = True,
@@ -129,6 +177,11 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
     if sched is not None:
         sim.add_callback(recorder, sched, "probes", finalize=recorder.finalize)
         named["probes"] = (sched, recorder)
+    watch = WallWatch(built.geometry)
+    ws = schedule_of(oc.vtk) or schedule_of(oc.probes)      # at every particle output
+    if ws is not None:
+        sim.add_callback(watch, ws, "walls")
+        named["walls"] = (ws, watch)
     img = schedule_of(oc.images)
     if img is not None:
         sim.add_callback(grab, img, "snapshots")
@@ -151,7 +204,7 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
 
     def state_for_checkpoint():
         st = {"schedules": {k: v[0].get_state() for k, v in named.items()},
-              "probes": recorder.get_state(),
+              "probes": recorder.get_state(), "walls": watch.get_state(),
               "vtk_entries": vtk_writer.entries if vtk_writer is not None else [],
               "motions": {str(g): s for g, m in model.motions.items() if (s := m.get_state())},
               "case": json.loads(case.model_dump_json()), "coastsph_version": __version__}
@@ -170,6 +223,7 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
             if k in extra.get("schedules", {}):
                 sc.set_state(extra["schedules"][k])
         recorder.set_state(extra["probes"])
+        watch.set_state(extra.get("walls", {}))
         if vtk_writer is not None:
             vtk_writer.entries = [tuple(e) for e in extra.get("vtk_entries", [])]
             vtk_writer.write_index()
@@ -197,6 +251,7 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
                           f"speed {built.settled['vmax']:.3g} m/s set to 0\n")
         log.write(f"{sim!r}\n")
         log.flush()
+        watch.log = log
     old_handlers = {}
     if handle_signals:
         def _stop(signum, frame):
@@ -226,7 +281,7 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
             signal.signal(sig, h)
         if out is not None:
             wall = time.perf_counter() - t0
-            _write_logs(sim, out, wall, __version__, case)
+            _write_logs(sim, out, wall, __version__, case, watch.summary())
             for st, tt, k, xx, zz, rr in model.density_removals[n_dr0:]:
                 log.write(f"removed {k} fluid particle(s) for density at step {st}, t = {tt:.6g} s "
                           f"(worst x = {xx:.4g} m, z = {zz:.4g} m, rho = {rr:.5g} kg/m^3)\n")
@@ -234,10 +289,11 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
                       f"removed particles {model.removed} ({model.removed_density} for density), "
                       f"stop: {sim.stop_reason or 'error'}\n")
             log.close()
-    return RunResult(built, sim, out, recorder, snapshots)
+    return RunResult(built, sim, out, recorder, snapshots, watch.summary())
 
 
-def _write_logs(sim: Simulation, out: Path, wall: float, version: str, case: Case) -> None:
+def _write_logs(sim: Simulation, out: Path, wall: float, version: str, case: Case,
+                walls: dict) -> None:
     m = sim.model
     dts = np.asarray(sim.dt_history)
     np.savetxt(out / "dt.csv", np.column_stack([np.cumsum(dts), dts]) if dts.size else np.zeros((0, 2)),
@@ -255,7 +311,8 @@ def _write_logs(sim: Simulation, out: Path, wall: float, version: str, case: Cas
         "density_filter_applications": m.filter_applications,
         "removed_particles": m.removed,
         "removed_for_density": m.removed_density,
-        "wall_guard_moves": m.guard_moves,
+        "no_penetration_corrections": m.no_penetration_corrections,
+        **walls,
         "density_removals": [list(r) for r in m.density_removals],   # (step, t, count, x, z, rho)
         "stop_reason": sim.stop_reason,
         "resolved_case": json.loads(case.model_dump_json()),

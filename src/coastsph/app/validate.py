@@ -104,9 +104,26 @@ def impact(t, p, H: float, rho: float = 1000.0, g: float = 9.81) -> dict:
             "noise": noise}
 
 
+def _inside_walls(s: dict) -> str:
+    """The run summary's count of fluid found inside walls (checked at every output), as a
+    table cell."""
+    if "fluid_inside_walls_max" not in s:
+        return "not counted (a run of coastsph before 0.3)"
+    if not s["fluid_inside_walls_max"]:
+        return "none at any output"
+    t, x, z = s["fluid_inside_walls_first"]
+    deep = s.get("fluid_inside_walls_deepest_m")
+    depth = f", at most {deep * 1000:.1f} mm behind the surface" if deep is not None else ""
+    return (f"**up to {s['fluid_inside_walls_max']} particles, at {s['fluid_inside_walls_outputs']}"
+            f" outputs**{depth}; first at t = {t:.3f} s, x = {x:.3f} m, z = {z:.3f} m")
+
+
 def numerics(ph) -> str:
     """One line on the numerical set of a run: the keys a reader needs to reproduce it."""
-    parts = [f"h = {ph.h_factor:g} spacings", f"{ph.boundary} walls"]
+    walls = f"{ph.boundary} walls"
+    if ph.boundary == "mdbc":
+        walls += f" ({ph.wall_pressure} pressure)"
+    parts = [f"h = {ph.h_factor:g} spacings", walls]
     if ph.density_filter != "none":
         every = (f"every {ph.filter_interval:g} s" if ph.filter_interval is not None
                  else f"every {ph.filter_every} steps")
@@ -117,8 +134,8 @@ def numerics(ph) -> str:
     parts.append(f"{ph.viscosity} viscosity" + (" + SPS" if ph.sps else ""))
     if ph.xsph_eps > 0:
         parts.append(f"XSPH {ph.xsph_eps:g}" + (" (in continuity too)" if ph.xsph_continuity else ""))
-    if ph.boundary == "mdbc" and ph.wall_continuity != "mirrored":
-        parts.append("continuity with the wall's own velocity")
+    if ph.boundary == "mdbc" and ph.wall_continuity != "wall":
+        parts.append("continuity with the mirrored flow")
     if ph.shifting != "none":
         parts.append(f"{ph.shifting} shifting" + (" (in continuity too)" if ph.shifting_continuity else ""))
     if ph.artificial_pressure > 0:
@@ -193,7 +210,12 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
              f"| simulated time | {s['time_s']:.4g} s |", f"| steps | {s['steps']} |",
              f"| wall time | {s['wall_s']:.0f} s |", f"| coastsph | {s['coastsph_version']} |",
              f"| fluid removed | {s.get('removed_particles', 0)} particles, "
-             f"{s.get('removed_for_density', 0)} of them for their density |", ""]
+             f"{s.get('removed_for_density', 0)} of them for their density |",
+             f"| fluid inside walls | {_inside_walls(s)} |"]
+    if case.physics.boundary == "mdbc" and "no_penetration_corrections" in s:
+        n = s["no_penetration_corrections"]
+        lines.append(f"| no-penetration corrections | {n} ({n / max(s['steps'], 1):.2f} a step) |")
+    lines.append("")
     changes = [ln for ln in text if ln.startswith(("resumed from", "case changed on resume"))]
     removals = s.get("density_removals", [])     # (step, time, count, x, z, rho) per removal
     if removals:

@@ -345,6 +345,53 @@ class FlumeGeometry:
         d = shapely.distance(shapely.points(p.x, p.z), self.wall_surface())
         return (p.kind != FLUID) & (d < 0.75 * self.case.spacing)
 
+    @cached_property
+    def _solid(self):
+        """The solid the walls stand for, below the flume's top and between its ends (the end
+        walls included where the flume has them): that box less :attr:`particle_wet`, prepared
+        for point queries."""
+        import shapely
+        from shapely.geometry import box
+        c = self.case
+        zlow = float(self.ground_z.min()) - (c.physics.boundary_layers + 2) * c.spacing
+        thick = (c.physics.boundary_layers + 2) * c.spacing    # the end walls, where there are
+        x0 = -thick if c.flume.left_wall else 0.0
+        x1 = c.flume.length + (thick if c.flume.right_wall else 0.0)
+        solid = box(x0, zlow, x1, c.flume.height).difference(self.particle_wet)
+        shapely.prepare(solid)
+        return solid
+
+    def fluid_inside_walls(self, p: Particles) -> np.ndarray:
+        """Indices of the fluid particles of ``p`` that are inside a wall: in the solid behind
+        the wall surfaces the particles are laid out on (:attr:`particle_wet`), or behind the
+        piston's face where it is now (a flap's is not checked).  Water must never be there: the walls hold it off by
+        their pressure alone (no particle is put back); the run counts these at every output."""
+        import shapely
+        fl = np.nonzero(p.kind == FLUID)[0]
+        inside = shapely.contains_xy(self._solid, p.x[fl], p.z[fl])
+        face = self._piston_face(p)
+        if face is not None:
+            inside |= p.x[fl] < face
+        return fl[inside]
+
+    def _piston_face(self, p: Particles) -> float | None:
+        """x (m) of a piston's face where it is now, or None without a piston."""
+        pad = p.group == self.groups.get("paddle", -1)
+        if not pad.any() or self.case.wavemaker.type != "piston":
+            return None
+        return paddle_x(self.case) + float(np.mean(p.x[pad] - p.xref[pad]))
+
+    def depth_inside_walls(self, p: Particles, idx: np.ndarray) -> np.ndarray:
+        """How far (m) each of the fluid particles ``idx`` (from :meth:`fluid_inside_walls`) is
+        behind the wall surface: the distance to the outline the wall particles follow, or
+        behind the piston's face."""
+        import shapely
+        d = shapely.distance(shapely.points(p.x[idx], p.z[idx]), self.wall_surface(particles=True))
+        face = self._piston_face(p)
+        if face is not None:
+            d = np.where(p.x[idx] < face, np.maximum(d, face - p.x[idx]), d)
+        return np.asarray(d, dtype=float)
+
     def ground(self, x) -> np.ndarray:
         """Local ground elevation (m): bed or structure top at x."""
         return np.interp(x, self.ground_x, self.ground_z)
@@ -367,7 +414,11 @@ class FlumeGeometry:
         eps = 1e-9 * max(L, H)
         keep = P[:, 1] <= H + eps
         if not case.flume.left_wall or case.wavemaker is not None:
-            keep &= P[:, 0] >= -eps
+            # no left wall; but the bed goes on under a paddle standing at x = 0 (a solitary
+            # wave's), or water finds the hole under the paddle's heel (issue 35)
+            under = (P[:, 1] < float(bed_z(case, 0.0)) - 0.25 * dx) if case.wavemaker is not None \
+                else np.zeros(len(P), bool)
+            keep &= (P[:, 0] >= -eps) | under
         if not case.flume.right_wall:
             keep &= P[:, 0] <= L + eps
         P = P[keep]

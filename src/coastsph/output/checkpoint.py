@@ -62,7 +62,7 @@ def state_arrays(sim, extra: dict) -> dict:
     arrays["sort_ref"] = (np.stack([m.sort_x, m.sort_z]) if m.sort_x is not None
                           else np.zeros((2, 0)))
     arrays["density_removals"] = np.asarray(m.density_removals, dtype=np.float64).reshape(-1, 6)
-    arrays["wall_guard_moves"] = np.array(m.guard_moves)
+    arrays["no_penetration_corrections"] = np.array(m.no_penetration_corrections)
     if m.time_params.scheme == "verlet":
         # the velocities and densities of the step before, and whether the next step is the
         # Euler-like one (for a bit-for-bit resume)
@@ -151,8 +151,8 @@ def restore_model(model, arrays: dict) -> None:
         # (a checkpoint of the predictor-corrector has none: the next step is Euler-like)
         model.half.u, model.half.w, model.half.rho = (np.ascontiguousarray(a) for a in vp)
         model._verlet_euler = bool(int(arrays.get("verlet_euler", 1)))
-    gm = arrays.get("wall_guard_moves")
-    model.guard_moves = int(gm) if gm is not None else 0
+    npc = arrays.get("no_penetration_corrections")
+    model.no_penetration_corrections = int(npc) if npc is not None else 0
     dr = arrays.get("density_removals")
     model.density_removals = [(int(r[0]), float(r[1]), int(r[2]), float(r[3]), float(r[4]), float(r[5]))
                               for r in (dr if dr is not None else ())]

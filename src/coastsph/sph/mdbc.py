@@ -1,11 +1,11 @@
-"""Modified dynamic boundary conditions (mDBC; English et al. 2022, Comput. Part. Mech. 9, 1-15,
-as in DualSPHysics 5): ``physics.boundary = "mdbc"``.
+"""Modified dynamic boundary conditions (mDBC): ``physics.boundary = "mdbc"``.
 
 With the plain dynamic boundary (``"dbc"``, Crespo et al. 2007, the paper's) the wall particles
 evolve their density by the continuity equation like fluid, and the fluid is held off the wall
 by the pressure they build up: a gap of 1-2 h opens between the water and the wall, and the wall
 pressure is noisy.  mDBC sets the wall particles' density from the fluid instead, before every
-force evaluation:
+force evaluation.  The extrapolated rule (English et al. 2022, Comput. Part. Mech. 9, 1-15, as in
+DualSPHysics 5):
 
 - each boundary particle b has a *ghost node* g mirrored across the wall surface into the
   fluid, r_g = r_b + 2 (r_s - r_b) with r_s the nearest point of the wall surface (fixed at
@@ -25,12 +25,23 @@ force evaluation:
   boundary, rho_b is not allowed below rho0.
 
 So the wall's pressure is the fluid's, extrapolated: under standing water it is the
-hydrostatic pressure at the wall particle's depth, and the water rests against the wall.
+hydrostatic pressure at the wall particle's depth, and the water rests against the wall.  That is
+``physics.wall_pressure = "extrapolated"`` (:func:`mdbc_update`).  It carries thin water badly:
+where the ghost's support is cut by a free surface or is empty, the Shepard value or rho0 has no
+term for the depth between ghost and wall, and a film one particle deep gets about a third of its
+weight from the bed (docs/validation/walls.md, section 8).
+
+The default, ``"carried"`` (:func:`carried_update`), takes each wall particle's pressure from
+the fluid around the particle itself, each neighbour's pressure carried to it along gravity less
+the wall's acceleration (Adami, Hu & Adams 2012): exact for water at rest however little of the
+support it fills, with the same velocities as below.  The ghost offsets then give the wall
+normal only.
 
 Velocity.  A wall particle carries two velocities into the force pass, as Adami et al. (2012,
 J. Comput. Phys. 231, 7057) separate them:
 
-- *continuity* sees u_g (the Shepard velocity at the ghost) mirrored in the wall: tangential
+- *continuity* sees, with ``physics.wall_continuity = "mirrored"``, u_g (the Shepard velocity
+  at the ghost; under "carried" around the wall particle) mirrored in the wall: tangential
   part kept, normal part reversed about the wall's.  That continues the flow into the wall
   without divergence, so an approaching particle is compressed and one sliding along the wall
   is not.  (Using the no-slip velocity 2 u_wall - u_g here instead continues the flow with
@@ -40,10 +51,18 @@ J. Comput. Phys. 231, 7057) separate them:
   velocity interpolated at the wall is the wall's; ``"free-slip"`` the mirrored velocity.
 
 ``physics.wall_slip = "wall"`` gives both terms the wall's own velocity (zero, or the paddle's),
-as DualSPHysics 5.0's mDBC.
+as DualSPHysics 5.0's mDBC.  ``physics.wall_continuity = "wall"`` (the default) gives continuity
+the wall's own velocity whatever the slip: the fluid's density then follows the kernel sum of its
+positions, and the still tank drifts 0.008 m/s in 4 s instead of 0.05 m/s.
 
-Moving boundaries (the piston) translate their ghost nodes with them; a flap, which rotates,
-is not supported with mDBC.
+Nothing puts fluid back out of a wall: the walls hold the water by their pressure alone, and
+each run counts the fluid found inside a wall at every output
+(:meth:`coastsph.case.geometry.FlumeGeometry.fluid_inside_walls`; before issue 35 a position
+guard moved particles out after every step).
+
+Moving boundaries (the piston) translate their ghost nodes with them and carry their pressure
+along g less their acceleration (:meth:`coastsph.sph.model.Model.wall_accelerations`); a flap,
+which rotates, is not supported with mDBC.
 """
 
 from __future__ import annotations
@@ -60,6 +79,7 @@ from .particles import FLUID
 
 DET_MIN = 1e-3     # below this |det| the first-order system is not used (Shepard instead)
 SHEPARD_MIN = 0.1  # below this kernel sum sum V W at the ghost there is no fluid: rho0
+FRONT_ONLY = True   # carried: fluid behind a wall particle's surface is not carried to it
 FULL_SUPPORT = 0.9  # below this sum over fluid and wall the ghost is near the free surface:
                     # Shepard, not extrapolated
 
@@ -203,6 +223,142 @@ def mdbc_update(pa, gx, gz, cells, h, rho0, slip, inside, out, wall_continuity=F
             ow[b] = ww
 
 
+class WallLoad(NamedTuple):
+    """What :func:`carried_update` needs beyond the state: Tait's B (Pa), rho0 (kg/m^3) and
+    gamma, gravity g (m/s^2, pointing down), and each group's wall acceleration ax, az
+    (m/s^2; arrays indexed by ``Particles.group``: zero for fixed walls, the paddle's for a
+    moving group)."""
+
+    b: float
+    rho0: float
+    gamma: float
+    g: float
+    ax: np.ndarray
+    az: np.ndarray
+    impedance: float = 0.0   # c0 (m/s) with physics.wall_riemann, else 0
+
+
+@njit(parallel=True, cache=True, fastmath=True)
+def carried_update(pa, group, gx, gz, cells, h, load, slip, inside, out, wall_continuity=False):
+    """Set rho of every boundary particle b from the fluid around b itself, each fluid
+    neighbour's pressure carried to b along the wall's acceleration field (Adami, Hu & Adams
+    2012, J. Comput. Phys. 231, 7057, Eq. 27; ``physics.wall_pressure = "carried"``)::
+
+        p_b = sum_j W_bj [p_j + rho_j (g - a_b) . (r_b - r_j)] / sum_j W_bj
+
+    with g = (0, -g) and a_b the wall's acceleration (``load``, :class:`WallLoad`, by
+    ``group``: each particle's ``Particles.group``), then rho_b
+    from Tait; p_b is not allowed below 0 (rho_b not below rho0), as the dynamic boundary's.  In
+    water at rest that is the hydrostatic pressure at b whatever part of b's support the water
+    fills: a film one particle deep loads every wall layer that sees it with its weight, where
+    the ghost-node extrapolation gave the deeper layers rho0 or a Shepard value without the
+    depth between ghost and wall (docs/validation/walls.md, section 8).  A wall particle with
+    no fluid within 2h takes rho0 and the wall's own velocity (``inside`` 0; 1 otherwise).
+
+    Velocities as :func:`mdbc_update`, from the Shepard velocity u_s = sum W u_j / sum W around
+    b instead of the ghost's: continuity sees u_s mirrored in the wall (normal from the ghost
+    offset ``gx, gz``), the viscous terms 2 u_wall - u_s (``slip`` 0), the mirror (1) or the
+    wall's own (2)."""
+    x = pa.x
+    z = pa.z
+    u = pa.u
+    w = pa.w
+    rho = pa.rho
+    kind = pa.kind
+    cell_start = cells.start
+    xmin = cells.xmin
+    zmin = cells.zmin
+    cell = cells.cell
+    ncx = cells.ncx
+    ncz = cells.ncz
+    ou = out.u
+    ow = out.w
+    vu = out.uv
+    vw = out.wv
+    bb = load.b
+    rho0 = load.rho0
+    gamma = load.gamma
+    g = load.g
+    gax = load.ax
+    gaz = load.az
+    imp = load.impedance
+    n = x.shape[0]
+    inv = 1.0 / cell
+    alpha = 7.0 / (4.0 * math.pi * h * h)
+    r2max = 4.0 * h * h
+    for b in prange(n):
+        ou[b] = u[b]
+        ow[b] = w[b]
+        vu[b] = u[b]
+        vw[b] = w[b]
+        if kind[b] == FLUID:
+            continue
+        xb = x[b]
+        zb = z[b]
+        # the field the pressure is carried along: gravity less the wall's acceleration
+        fx = -gax[group[b]]
+        fz = -g - gaz[group[b]]
+        # the wall surface in front of b (its nearest point, half-way to the ghost) and the
+        # normal into the water: fluid behind that surface (inside the wall) is not carried
+        gl = math.sqrt(gx[b] * gx[b] + gz[b] * gz[b])
+        nx = gx[b] / gl if gl > 0.0 else 0.0
+        nz = gz[b] / gl if gl > 0.0 else 0.0
+        sx = xb + 0.5 * gx[b]
+        sz = zb + 0.5 * gz[b]
+        s = sp = su = sw = 0.0
+        cx0, cx1, cz0, cz1 = stencil(xb, zb, xmin, zmin, inv, ncx, ncz)
+        for cx in range(cx0, cx1):
+            col = cx * ncz
+            for j in range(cell_start[col + cz0], cell_start[col + cz1]):
+                if kind[j] != FLUID:
+                    continue
+                dx = xb - x[j]
+                dz = zb - z[j]
+                d2 = dx * dx + dz * dz
+                if d2 >= r2max:
+                    continue
+                if FRONT_ONLY and (x[j] - sx) * nx + (z[j] - sz) * nz < 0.0:
+                    continue
+                wv = wendland_w(math.sqrt(d2), h, alpha)
+                pj = bb * ((rho[j] / rho0) ** gamma - 1.0)
+                if imp > 0.0:
+                    # the solid-wall Riemann problem: water moving at the wall at normal speed
+                    # v_n (away from it: v_n < 0) meets it at p_j + rho_j c v_n
+                    # (physics.wall_riemann)
+                    pj -= rho[j] * imp * ((u[j] - u[b]) * nx + (w[j] - w[b]) * nz)
+                s += wv
+                sp += wv * (pj + rho[j] * (fx * dx + fz * dz))
+                su += wv * u[j]
+                sw += wv * w[j]
+        if s <= 0.0:
+            rho[b] = rho0
+            inside[b] = 0.0
+            continue
+        inside[b] = 1.0
+        pb = sp / s
+        rho[b] = rho0 * (pb / bb + 1.0) ** (1.0 / gamma) if pb > 0.0 else rho0
+        if slip == 2:
+            continue
+        ug = su / s
+        wg = sw / s
+        uw = u[b]
+        ww = w[b]
+        du = ug - uw
+        dw = wg - ww
+        dn = du * nx + dw * nz
+        ou[b] = uw + du - 2.0 * dn * nx
+        ow[b] = ww + dw - 2.0 * dn * nz
+        if slip == 0:
+            vu[b] = 2.0 * uw - ug
+            vw[b] = 2.0 * ww - wg
+        else:
+            vu[b] = ou[b]
+            vw[b] = ow[b]
+        if wall_continuity:
+            ou[b] = uw
+            ow[b] = ww
+
+
 def ghost_offsets(points: np.ndarray, surface) -> np.ndarray:
     """(n, 2) offsets r_g - r_b = 2 (r_s - r_b) of boundary points to their ghost nodes, with r_s
     the nearest point of ``surface`` (a shapely geometry: the wall lines the fluid touches)."""
@@ -211,77 +367,3 @@ def ghost_offsets(points: np.ndarray, surface) -> np.ndarray:
     lines = shapely.shortest_line(pts, surface)
     c = shapely.get_coordinates(lines).reshape(-1, 2, 2)
     return 2.0 * (c[:, 1, :] - c[:, 0, :])
-
-
-GUARD_DISTANCE = 0.1   # fluid closer than this (in units of dx) to a wall surface is put back
-GUARD_DEPTH = 3.0      # ... from as deep as this behind it (units of dx)
-
-
-@njit(cache=True)
-def wall_guard(x, z, u, w, kind, gx, gz, cell_start, xmin, zmin, cell, ncx, ncz, dx, um, wm):
-    """Keep fluid out of the walls under mDBC (``physics.wall_guard``); returns how many fluid
-    particles it moved.
-
-    mDBC's wall particles take their density from the fluid beside them, so, unlike the dynamic
-    boundary's, they do not build up pressure against a particle that comes too close: a fast
-    or sparse flow along a slope (Hsiao & Lin's backwash) can carry particles through the bed,
-    where the wall particles around them push every way at once and they drift on.  This is a
-    kinematic last resort for those: each wall particle b of the first layer (|g_b| < 1.5 dx)
-    defines its piece of the wall surface, the point r_s = r_b + g_b / 2 with the normal
-    n = g_b / |g_b| into the fluid; a fluid particle i within dx/2 of r_s along the wall and at
-    a distance d = (r_i - r_s) . n below GUARD_DISTANCE dx (down to GUARD_DEPTH dx behind the
-    surface) is moved out to GUARD_DISTANCE dx, and the part of its velocity relative to the
-    wall's that points into the wall is removed.  Water resting on a wall sits at d = dx/2 and
-    is not touched.  But in the thin water at a sloping shoreline, where the free surface cuts
-    the ghosts' support, mDBC lets a few particles settle onto the surface, and the guard then
-    holds them there every step (Hsiao & Lin at 0.02 m: about 25 particles on the 1:20 beach,
-    20 moves a step; docs/validation/walls.md).  The count of moves is in the run summary
-    (``wall_guard_moves``).
-
-    ``um, wm``: the Verlet integrator's velocities of the step before (``u, w`` themselves
-    under the predictor-corrector); a moved particle's are set to its new velocity, so that its
-    next leap starts from it.
-
-    Serial (a fluid particle near a corner is seen by two wall pieces; they must not write at
-    once): it costs a few per cent of a step."""
-    inv = 1.0 / cell
-    n = x.shape[0]
-    dmin = GUARD_DISTANCE * dx
-    dlow = -GUARD_DEPTH * dx
-    half = 0.5 * dx * (1.0 + 1e-9)
-    moved = 0
-    for b in range(n):
-        if kind[b] == FLUID:
-            continue
-        gl = math.sqrt(gx[b] * gx[b] + gz[b] * gz[b])
-        if gl == 0.0 or gl > 1.5 * dx:
-            continue
-        nx = gx[b] / gl
-        nz = gz[b] / gl
-        sx = x[b] + 0.5 * gx[b]
-        sz = z[b] + 0.5 * gz[b]
-        cx0, cx1, cz0, cz1 = stencil(sx, sz, xmin, zmin, inv, ncx, ncz)
-        for cx in range(cx0, cx1):
-            col = cx * ncz
-            for j in range(cell_start[col + cz0], cell_start[col + cz1]):
-                if kind[j] != FLUID:
-                    continue
-                rx = x[j] - sx
-                rz = z[j] - sz
-                d = rx * nx + rz * nz
-                if d >= dmin or d < dlow:
-                    continue
-                tx = rx - d * nx
-                tz = rz - d * nz
-                if tx * tx + tz * tz > half * half:
-                    continue
-                x[j] += (dmin - d) * nx
-                z[j] += (dmin - d) * nz
-                vn = (u[j] - u[b]) * nx + (w[j] - w[b]) * nz
-                if vn < 0.0:
-                    u[j] -= vn * nx
-                    w[j] -= vn * nz
-                um[j] = u[j]
-                wm[j] = w[j]
-                moved += 1
-    return moved

@@ -235,14 +235,15 @@ class Model:
         self.allocate_work_arrays()
         self.dt_limits = (math.inf, math.inf, math.inf)
         self.filter_applications = 0
-        self.guard_moves = 0             # fluid particles put back out of walls (mDBC wall guard)
         self.removed = 0
+        self.no_penetration_corrections = 0   # fluid velocities into a wall removed (mDBC)
         self.sorts = 0                   # cell sorts so far (diagnostic)
         self.dampers: list = []          # damping zones (coastsph.sph.damping), applied after each step
         self.removed_x: list = []        # x (m) of removed fluid, one array per removal
         self.removed_volume: list = []   # their volumes per metre width (m^3/m)
         self.density_removals: list = []  # (step, time, count, x, z, rho) per removal of fluid
                                           # for its density (RhopOut)
+        self._motion_times: dict = {}
         self.apply_motions(self.particles, self.time)
 
     # ------------------------------------------------------------------ helpers
@@ -260,7 +261,8 @@ class Model:
         if self.physics.xsph_continuity or self.physics.shifting_continuity:
             self._transport = (np.zeros(n), np.zeros(n))     # du, dw (m/s, or m for a shift)
         if self.physics.boundary == "mdbc":
-            self._mdbc_state = np.zeros(n)   # per wall particle: 1 first order, 0.5 Shepard, 0 dry
+            self._mdbc_state = np.zeros(n)   # per wall particle: 1 wet (first order when
+            # extrapolated), 0.5 Shepard (extrapolated only), 0 dry
             # the velocities the force pass sees under mDBC: continuity's, the viscous terms'
             from .mdbc import WallVelocities
             self._mdbc_vel = WallVelocities(*np.zeros((4, n)))
@@ -325,6 +327,7 @@ class Model:
     def apply_motions(self, p: Particles, t: float):
         """Put the moving boundary particles of state ``p`` where their motions have them at
         time ``t`` (s), with their velocities."""
+        self._motion_times[id(p)] = t     # (the wall accelerations' time for this state)
         for gid, motion in self.motions.items():
             sel = np.nonzero((p.kind == MOVING) & (p.group == gid))[0]
             if sel.size == 0:
@@ -404,10 +407,45 @@ class Model:
             self._sort(self.half)
         ph = self.physics
         vel = self._mdbc_vel
-        mdbc_update(ParticleArrays.of(s), s.gx, s.gz, self.cells, self.h, ph.rho0,
-                    {"no-slip": 0, "free-slip": 1, "wall": 2}[ph.wall_slip], self._mdbc_state,
-                    vel, ph.wall_continuity == "wall")
+        slip = {"no-slip": 0, "free-slip": 1, "wall": 2}[ph.wall_slip]
+        if ph.wall_pressure == "carried":
+            from .mdbc import WallLoad, carried_update
+            ax, az = self.wall_accelerations(s)
+            carried_update(ParticleArrays.of(s), s.group, s.gx, s.gz, self.cells, self.h,
+                           WallLoad(self.B, ph.rho0, ph.gamma, ph.gravity, ax, az,
+                                    self.c0 if ph.wall_riemann else 0.0), slip,
+                           self._mdbc_state, vel, ph.wall_continuity == "wall")
+            return vel
+        mdbc_update(ParticleArrays.of(s), s.gx, s.gz, self.cells, self.h, ph.rho0, slip,
+                    self._mdbc_state, vel, ph.wall_continuity == "wall")
         return vel
+
+    WALL_ACC_STEP = 1e-4   # s: the half-interval of the wall acceleration's central difference
+
+    def wall_accelerations(self, s: Particles):
+        """Each group's wall acceleration (m/s^2) at the time of state ``s`` (``self.time``,
+        or the half step's), as two arrays indexed by group: zero for fixed walls; for a moving
+        group the central difference of its motion's velocity over +-WALL_ACC_STEP (motions
+        give positions and velocities only)."""
+        ng = int(s.group.max()) + 1 if s.group.size else 1
+        ax = np.zeros(ng)
+        az = np.zeros(ng)
+        if not self.motions:
+            return ax, az
+        t = self._motion_times.get(id(s), self.time)
+        e = self.WALL_ACC_STEP
+        for gid, motion in self.motions.items():
+            if gid >= ng:
+                continue
+            sel = np.nonzero(s.group == gid)[0][:1]
+            if sel.size == 0:
+                continue
+            _, _, u1, w1 = motion.state(t + e, s.xref[sel], s.zref[sel])
+            _, _, u0, w0 = motion.state(max(t - e, 0.0), s.xref[sel], s.zref[sel])
+            dt = t + e - max(t - e, 0.0)
+            ax[gid] = (u1[0] - u0[0]) / dt
+            az[gid] = (w1[0] - w0[0]) / dt
+        return ax, az
 
     def apply_shifting(self, dt: float, prev=None) -> None:
         """Shift the fluid particles (:mod:`coastsph.sph.shifting`) with the velocities of the
@@ -438,18 +476,17 @@ class Model:
             prev.rho += d
         apply_shifts(p.x, p.z, half_x, half_z)
 
-    def apply_wall_guard(self, prev=None) -> None:
-        """Put fluid that came too close to a wall back out (:func:`coastsph.sph.mdbc.wall_guard`);
-        ``prev``: the Verlet state of the step before, whose velocities follow."""
-        from .mdbc import wall_guard
+    def apply_no_penetration(self, prev=None) -> None:
+        """Remove the velocity into a wall of fluid that came closer to it than half its rest
+        distance (:func:`coastsph.sph.nopenetration.stop_approach`); ``prev``: the Verlet state
+        of the step before, whose velocities follow."""
+        from .nopenetration import stop_approach
         p = self.particles
         if self._stale(p):
             self._sort(self.half)
-        g = self.grid
         q = p if prev is None else prev
-        self.guard_moves += wall_guard(p.x, p.z, p.u, p.w, p.kind, p.gx, p.gz, self.cell_start,
-                                       g.xmin, g.zmin, g.cell, g.ncx, g.ncz, self.spacing,
-                                       q.u, q.w)
+        self.no_penetration_corrections += stop_approach(p.x, p.z, p.u, p.w, p.kind, p.gx, p.gz,
+                                                         self.cells, self.spacing, q.u, q.w)
 
     # ------------------------------------------------------------------ the step
     def step(self, dt: float) -> None:
@@ -510,9 +547,9 @@ class Model:
         self._finish_step(t0, dt, F, p.rho, prev)
 
     def _finish_step(self, t0: float, dt: float, F, rho_dt, prev) -> None:
-        """What follows the integration: time, shifting, damping, motions, the wall guard, the
-        time-step limits and the interval density filter.  ``prev``: the Verlet state of the
-        step before (its velocities are damped and guarded too), or None."""
+        """What follows the integration: time, shifting, damping, motions, the time-step
+        limits and the interval density filter.  ``prev``: the Verlet state of the step before
+        (its velocities are damped too), or None."""
         p = self.particles
         half = self.half
         ph = self.physics
@@ -525,8 +562,8 @@ class Model:
         for mo in self.motions.values():
             mo.after_step(self, dt)
         self.apply_motions(p, self.time)
-        if ph.boundary == "mdbc" and ph.wall_guard:
-            self.apply_wall_guard(prev)
+        if ph.boundary == "mdbc" and ph.no_penetration:
+            self.apply_no_penetration(prev)
         dtf, dtcv = timestep_limits(F.ax, F.az, F.visc_max, rho_dt, p.kind, self.h, self.c0,
                                     ph.rho0, ph.gamma)
         nut_max = float(F.nut.max()) if ph.sps and self.n else 0.0

@@ -71,18 +71,31 @@ class PhysicsParams(StrictModel):
         "u_ghost) or 'free-slip' (the ghost velocity mirrored in the wall; continuity sees that "
         "mirrored velocity in both), or 'wall': the wall's own velocity in every term, as "
         "DualSPHysics 5.0")
+    wall_pressure: Literal["carried", "extrapolated"] = _f(
+        "carried", "-", "mDBC wall density: 'carried' each fluid neighbour's pressure carried to "
+        "the wall particle along gravity less the wall's acceleration (Adami et al. 2012), in "
+        "every wall particle that sees fluid; 'extrapolated' the first-order value at the ghost "
+        "node extrapolated by its density gradient, Shepard or rho0 where that is not possible "
+        "(English et al. 2022, as coastsph was before; docs/validation/walls.md)")
     wall_continuity: Literal["mirrored", "wall"] = _f(
-        "mirrored", "-", "mDBC: the wall velocity continuity sees: 'mirrored' the ghost "
-        "velocity mirrored in the wall (English et al. 2022; the flow continued into the wall "
-        "without divergence), or 'wall' the wall's own (zero, or the paddle's), so that the "
-        "fluid's density keeps following the kernel sum of its positions, wall particles "
-        "included (docs/validation/packing.md); the viscous terms keep physics.wall_slip's")
-    wall_guard: bool = _f(
-        True, "-", "mDBC only: after each step put fluid that came within 0.1 dx of a wall "
-        "surface (or went through it) back at 0.1 dx and remove its velocity into the wall "
-        "(coastsph.sph.mdbc.wall_guard); water of full depth resting on a wall, at dx/2, is not "
-        "moved, but the thin water of a sloping shoreline can be held by it every step; the "
-        "number of moves is in the run summary")
+        "wall", "-", "mDBC: the wall velocity continuity sees: 'wall' the wall's own (zero, or "
+        "the paddle's), so that the fluid's density keeps following the kernel sum of its "
+        "positions, wall particles included (docs/validation/packing.md), as DualSPHysics; in "
+        "the still tank over 4 s the water then drifts 0.008 m/s against 0.052 m/s with "
+        "'mirrored', the ghost velocity mirrored in the wall (the flow continued into the wall "
+        "without divergence; docs/validation/walls.md); the viscous terms keep "
+        "physics.wall_slip's")
+    wall_riemann: bool = _f(
+        True, "-", "mDBC, carried pressure: each fluid neighbour moving at the wall at normal "
+        "speed v_n (away from it: v_n < 0) is carried with p + rho c0 v_n, the pressure of the "
+        "linearised solid-wall Riemann problem, so that the wall pushes back on water running "
+        "at it before it reaches the surface; at rest nothing changes (Buchner: P1 peak 0.67 "
+        "against 0.69 rho g H measured, 0.91 without; docs/validation/walls.md section 8)")
+    no_penetration: bool = _f(
+        True, "-", "mDBC only: after each step a fluid particle closer than dx/4 to a wall "
+        "surface loses its velocity into the wall, relative to the wall's (an inelastic "
+        "contact; its position is never changed: coastsph.sph.nopenetration); the number of "
+        "corrections is in the run summary")
     shifting: Literal["none", "fickian"] = _f(
         "none", "-", "particle shifting at the end of each step (coastsph.sph.shifting): 'fickian' "
         "(Lind et al. 2012, D = A h |u| dt as Skillen et al. 2013, tangential only at the free "
