@@ -36,27 +36,34 @@ OUT = PAGES / "fidelity_data" / "films.jsonl"
 G = 9.81
 
 
-def _film(spacing: float, rows: int, sets):
+def _film(spacing: float, rows: int, sets, settle: float = 0.0):
     """The tank 0.6 m long with a film ``rows`` spacings deep (``sets``: overrides), built at
-    rest and sorted into its cells as the first step sorts it; and the mask of the middle of
-    the tank (0.1 < x < 0.5 m, away from the side walls)."""
-    b = build(tank_case(spacing, 0.6, rows * spacing, sets, height=0.3), settle=False)
+    rest (or settled ``settle`` seconds, as a case's build settles still water) and sorted into
+    its cells as the first step sorts it; and the mask of the middle of the tank (0.1 < x <
+    0.5 m, away from the side walls)."""
+    sets = [*sets, f"water.settle_time={settle}"]
+    b = build(tank_case(spacing, 0.6, rows * spacing, sets, height=0.3), settle=settle > 0)
     m = b.model
     m._sort(m.half)          # the cell lists, as the first step makes them
     p = m.particles
     return b, (p.x > 0.1) & (p.x < 0.5)
 
 
-def film(spacing: float, rows: int, sets) -> dict:
-    """One film ``rows`` particles deep: the bottom fluid row's a_z and the bed's state."""
-    b, mid = _film(spacing, rows, ["physics.boundary=mdbc", *sets])
+def film(spacing: float, rows: int, sets, settle: float = 0.0) -> dict:
+    """One film ``rows`` particles deep: the bottom fluid row's a_z and the bed's state; with
+    ``settle`` (s) after the build's damped settling, with how far the bottom row sank."""
+    b, mid = _film(spacing, rows, ["physics.boundary=mdbc", *sets], settle)
     m = b.model
     p = m.particles
     F = m.compute_forces(p)
     fl = p.kind == FLUID
     bottom = fl & mid & (p.z < spacing)
     az = F.az[bottom]
-    row = {"spacing": spacing, "rows": rows, "sets": list(sets),
+    row = {"spacing": spacing, "rows": rows, "sets": list(sets), "settle_s": settle,
+           # the bottom row's height above the bed surface (z = 0), in spacings: 0.5 as built
+           "bottom_height_mean": float(p.z[bottom].mean() / spacing),
+           "bottom_height_min": float(p.z[bottom].min() / spacing),
+           "fluid_below_bed": int(np.sum(fl & (p.z < 0.0))),
            "boundary": m.physics.boundary, "fluid_in_bottom_row": int(bottom.sum()),
            "az_mean": float(az.mean()), "az_min": float(az.min()), "az_max": float(az.max()),
            "az_mean_over_g": float(az.mean() / G),
@@ -102,10 +109,11 @@ def main():
     ap.add_argument("--spacing", type=float, default=0.02)
     ap.add_argument("--depths", type=int, nargs="*", default=[1, 2, 3, 5])
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    ap.add_argument("--settle", type=float, default=0.0, help="settle this long first (s)")
     ap.add_argument("--no-save", action="store_true")
     ap.add_argument("--scan", action="store_true", help="the wall pressure that holds each film")
     a = ap.parse_args()
-    rows = [scan(a.spacing, n) if a.scan else film(a.spacing, n, a.set) for n in a.depths]
+    rows = [scan(a.spacing, n) if a.scan else film(a.spacing, n, a.set, a.settle) for n in a.depths]
     for r in rows:
         print(json.dumps(r))
     if not a.no_save:

@@ -128,6 +128,8 @@ def still(args):
            "wall_p_err_full": float(np.abs(pav - ref).max() / (m.physics.rho0 * 9.81 * lv)),
            "gap_rows": float(p.z[bottom].mean() / dx) if bottom.any() else None,
            "fluid_below_bed": int((fl & (p.z < -0.1 * dx)).sum()),
+           "fluid_inside_walls": int(b.geometry.fluid_inside_walls(p).size),
+           "no_penetration_corrections": int(getattr(m, "no_penetration_corrections", 0)),
            "steps": m.iteration, "wall_s": round(wall, 1)}
     if args.profile:
         o = np.argsort(keys[:, 0] * 1e3 + keys[:, 1])
