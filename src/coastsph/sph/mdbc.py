@@ -95,6 +95,32 @@ class WallVelocities(NamedTuple):
     wv: np.ndarray
 
 
+@njit(inline="always", cache=True, fastmath=True)
+def _wall_velocities(b, ug, wg, nx, nz, slip, wall_continuity, u, w, ou, ow, vu, vw):
+    """The velocities wall particle b shows the force pass (``ou, ow, vu, vw``: the fields of
+    :class:`WallVelocities`), from the fluid's velocity (ug, wg) interpolated for it and the wall normal (nx, nz): for
+    continuity that velocity mirrored in the wall relative to the wall's (tangential part kept,
+    normal part reversed - a divergence-free continuation of the flow into the wall), or with
+    ``wall_continuity`` the wall's own; for the viscous terms 2 u_wall - u_g under no-slip
+    (``slip`` 0: the velocity interpolated at the wall is the wall's), else the mirror."""
+    uw = u[b]
+    ww = w[b]
+    du = ug - uw
+    dw = wg - ww
+    dn = du * nx + dw * nz
+    ou[b] = uw + du - 2.0 * dn * nx
+    ow[b] = ww + dw - 2.0 * dn * nz
+    if slip == 0:
+        vu[b] = 2.0 * uw - ug
+        vw[b] = 2.0 * ww - wg
+    else:
+        vu[b] = ou[b]
+        vw[b] = ow[b]
+    if wall_continuity:
+        ou[b] = uw
+        ow[b] = ww
+
+
 @njit(parallel=True, cache=True, fastmath=True)
 def mdbc_update(pa, gx, gz, cells, h, rho0, slip, inside, out, wall_continuity=False):
     """Set rho of every boundary particle from its ghost node (see the module), and the
@@ -196,31 +222,11 @@ def mdbc_update(pa, gx, gz, cells, h, rho0, slip, inside, out, wall_continuity=F
         rho[b] = rb if rb > rho0 else rho0
         if slip == 2:
             continue
-        ug = su / a00
-        wg = sw / a00
-        uw = u[b]
-        ww = w[b]
-        # the ghost velocity mirrored in the wall (relative to the wall's): tangential part
-        # kept, normal part reversed - a divergence-free continuation of the flow into the
-        # wall, so continuity sees an impermeable wall and no spurious compression
         gl = math.sqrt(gx[b] * gx[b] + gz[b] * gz[b])
         nx = gx[b] / gl if gl > 0.0 else 0.0
         nz = gz[b] / gl if gl > 0.0 else 0.0
-        du = ug - uw
-        dw = wg - ww
-        dn = du * nx + dw * nz
-        ou[b] = uw + du - 2.0 * dn * nx
-        ow[b] = ww + dw - 2.0 * dn * nz
-        if slip == 0:
-            # no-slip: the velocity interpolated at the wall is the wall's
-            vu[b] = 2.0 * uw - ug
-            vw[b] = 2.0 * ww - wg
-        else:
-            vu[b] = ou[b]
-            vw[b] = ow[b]
-        if wall_continuity:
-            ou[b] = uw
-            ow[b] = ww
+        _wall_velocities(b, su / a00, sw / a00, nx, nz, slip, wall_continuity, u, w, ou, ow, vu,
+                         vw)
 
 
 class WallLoad(NamedTuple):
@@ -339,24 +345,8 @@ def carried_update(pa, group, gx, gz, cells, h, load, slip, inside, out, wall_co
         rho[b] = rho0 * (pb / bb + 1.0) ** (1.0 / gamma) if pb > 0.0 else rho0
         if slip == 2:
             continue
-        ug = su / s
-        wg = sw / s
-        uw = u[b]
-        ww = w[b]
-        du = ug - uw
-        dw = wg - ww
-        dn = du * nx + dw * nz
-        ou[b] = uw + du - 2.0 * dn * nx
-        ow[b] = ww + dw - 2.0 * dn * nz
-        if slip == 0:
-            vu[b] = 2.0 * uw - ug
-            vw[b] = 2.0 * ww - wg
-        else:
-            vu[b] = ou[b]
-            vw[b] = ow[b]
-        if wall_continuity:
-            ou[b] = uw
-            ow[b] = ww
+        _wall_velocities(b, su / s, sw / s, nx, nz, slip, wall_continuity, u, w, ou, ow, vu,
+                         vw)
 
 
 def ghost_offsets(points: np.ndarray, surface) -> np.ndarray:
