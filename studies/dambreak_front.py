@@ -1,6 +1,7 @@
 """Dam-break surge front against Koshizuka & Oka (1996) and Martin & Moyce (1952).
 
-Runs the built-in dam break with and without the MLS filter at a chosen spacing and writes
+Runs the built-in dam break at a chosen spacing under the coastal preset (the default), and
+under the paper preset with and without its MLS filter (the paper's Fig. 2), and writes
 ``docs/validation/dambreak_front.png`` and ``dambreak_front.md`` (RMS errors, unshifted and after
 one fitted release delay; the laboratory gate takes a finite time to lift).
 
@@ -40,6 +41,11 @@ def rms(front, data, delay=0.0, xmax=3.8):
                                   - data[sel, 1]) ** 2)))
 
 
+RUNS = {"coastal (default)": [],
+        "paper, MLS": ["physics.preset=paper"],
+        "paper, no filter": ["physics.preset=paper", 'physics.density_filter="none"']}
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--dx", type=float, default=0.02)
@@ -48,11 +54,11 @@ def main(argv=None):
     a = ap.parse_args(argv)
     a.out.mkdir(parents=True, exist_ok=True)
     fronts, walls = {}, {}
-    for label, filt in (("MLS", "mls"), ("no filter", "none")):
+    for label, sets in RUNS.items():
         t0 = time.perf_counter()
         res = run_case(load_case("dambreak", [f"spacing={a.dx}", f"end_time={a.end_time}",
                                               "output.probes={every=0.005}", "output.images={}",
-                                              "output.vtk={}", f'physics.density_filter="{filt}"']))
+                                              "output.vtk={}", *sets]))
         fronts[label] = res.probes.series("front")
         walls[label] = (time.perf_counter() - t0, res.simulation.model.iteration,
                         res.simulation.model.n)

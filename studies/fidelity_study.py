@@ -75,7 +75,12 @@ def layers_for(h: float) -> int:
 
 
 def _physics(h: float) -> dict:
-    return {"h_factor": h, "filter_interval": FILTER_INTERVAL, "boundary_layers": layers_for(h)}
+    """h and the boundary layers; the filter's interval too, except under ``--set
+    physics.preset=paper`` (whose filter acts every 30 steps, as the paper's)."""
+    out = {"h_factor": h, "boundary_layers": layers_for(h)}
+    if not any(s.replace(" ", "").startswith("physics.preset=") for s in EXTRA_SETS):
+        out["filter_interval"] = FILTER_INTERVAL
+    return out
 
 
 # ---------------------------------------------------------------------------- solitary
@@ -88,6 +93,7 @@ def solitary_case(h: float, res: int, ratio: float, start: str = "paddle"):
     paddle).  Returns the case, the time the crest is (or would be) at x = 0, and Eq. 16's C."""
     from types import SimpleNamespace
     from coastsph.wavemakers import SolitaryPiston
+    from coastsph.wavemakers.solitary import ExactSolitaryPiston
     H = ratio * H0_DEPTH
     dx = H0_DEPTH / res
     c = math.sqrt(G * (H0_DEPTH + H))
@@ -97,9 +103,13 @@ def solitary_case(h: float, res: int, ratio: float, start: str = "paddle"):
             "physics": _physics(h), "probes": gauges,
             "output": {"probes": {"every": 0.005}, "vtk": {}, "images": {},
                        "checkpoint": {}}}
-    if start == "paddle":
-        sp = SolitaryPiston(H, H0_DEPTH)
+    if start in ("paddle", "eq17-18", "exact"):
         data["wavemaker"] = {"type": "piston", "wave": "solitary", "height": H}
+        if start != "paddle":
+            data["wavemaker"]["motion"] = start
+        case = _case(data)
+        sp = (ExactSolitaryPiston if case.wavemaker.motion == "exact" else SolitaryPiston)(
+            H, H0_DEPTH)
     else:
         from coastsph.waves.solitary_exact import solve
         c_exact = solve(H, H0_DEPTH, G).celerity
@@ -188,7 +198,13 @@ def run_solitary(h: float, res: int, ratio: float, start: str = "paddle") -> dic
     tail_rms = float(np.sqrt(np.mean(e[tail] ** 2))) / H if tail.any() else math.nan
     ke, noise = snap["ke"]
     steps = model.iteration
-    return {"study": "solitary" if start == "paddle" else "initial", "h": h, "res": res,
+    from coastsph.waves.solitary_exact import solve
+    wave = solve(H, H0_DEPTH, G)
+    sgrid = np.linspace(-wave.half_length, wave.half_length, 20001)
+    v_exact = float(np.sum(wave.elevation(sgrid)) * (sgrid[1] - sgrid[0]))
+    motion = getattr(case.wavemaker, "motion", None) if case.wavemaker is not None else None
+    return {"study": "initial" if start == "initial" else "solitary", "h": h, "res": res,
+            "motion": motion, "sets": list(EXTRA_SETS), "volume_exact": v_crest / v_exact,
             "ratio": ratio, "dx": case.spacing,
             "crest": crests, "crest_times": tcrest, "speed": speed, "speed_theory": c_th,
             "volume_crest": v_crest / v_theory, "volume_tail": v_tail / v_theory,
@@ -264,9 +280,8 @@ def run_dambreak(h: float, res: int) -> dict:
     (s, m), unshifted and after the best release delay in [0, 0.1] s, as tests/physics/test_dambreak.py."""
     from coastsph import load_case
     from coastsph.app.runner import run_case
-    case = load_case("dambreak", _overrides([
-        f"physics.h_factor={h}", f"physics.boundary_layers={layers_for(h)}",
-        f"physics.filter_interval={FILTER_INTERVAL}", "end_time=1.0",
+    own = [f"physics.{k}={v}" for k, v in _physics(h).items()]
+    case = load_case("dambreak", _overrides([*own, "end_time=1.0",
         "output.probes={every=0.01}", "output.vtk={}", "output.images={}",
         "output.checkpoint={}"]))
     t0 = time.perf_counter()
@@ -290,7 +305,9 @@ def run_dambreak(h: float, res: int) -> dict:
 
 
 RUNNERS = {"solitary": run_solitary,
-           "initial": lambda h, res, ratio: run_solitary(h, res, ratio, start="initial"), "regular": run_regular, "still": run_still,
+           "initial": lambda h, res, ratio: run_solitary(h, res, ratio, start="initial"),
+           "eq17": lambda h, res, ratio: run_solitary(h, res, ratio, start="eq17-18"),
+           "regular": run_regular, "still": run_still,
            "dambreak": run_dambreak}
 
 
@@ -320,7 +337,7 @@ def main(argv=None) -> None:
             done.add((d["h"], d["res"], d.get("ratio"), d.get("layers", 3)))
     for res in a.res:
         for h in a.h:
-            for ratio in (a.ratio if a.study in ("solitary", "initial") else [None]):
+            for ratio in (a.ratio if a.study in ("solitary", "initial", "eq17") else [None]):
                 if (h, res, ratio, layers_for(h)) in done:
                     continue
                 t0 = time.time()

@@ -117,7 +117,7 @@ def test_same_result_for_one_and_two_threads(tmp_path, lagged):
 def test_lazy_cell_sort_matches_sorting_every_step(dambreak_model):
     """The model re-sorts its cells only when a particle drifted SKIN h / 2: a dam break run that
     way ends where a run sorting before every force evaluation ends (the same particles, matched
-    by their initial positions, to 1e-12 m), with far fewer sorts (12 against 600)."""
+    by their initial positions, to 1e-12 m), with far fewer sorts."""
     runs = []
     for lazy in (True, False):
         model = dambreak_model(0.05)
@@ -134,6 +134,8 @@ def test_lazy_cell_sort_matches_sorting_every_step(dambreak_model):
                     for a, b, x, z in zip(p.xref, p.zref, p.x, p.z))
         runs.append((model.sorts, p.x[order], p.z[order], moved))
     (s_lazy, x1, z1, moved), (s_all, x2, z2, _) = runs
-    assert s_all == 600 and 1 <= s_lazy <= 150
+    # sorting always: every place that checks (the two force evaluations, the shift, the
+    # no-penetration pass) sorts, 600 or more in 300 steps
+    assert s_all >= 600 and 1 <= s_lazy <= s_all // 4
     assert moved > 0.5 * 0.05                               # the column has started to fall
     assert np.max(np.hypot(x1 - x2, z1 - z2)) < 1e-12     # never re-sorting: 1.5e-8

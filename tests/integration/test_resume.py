@@ -74,7 +74,7 @@ def test_sigkill_at_random_moments_then_resume_gives_the_same_run(reference, tmp
 def test_verlet_resumes_bit_for_bit_from_a_checkpoint_between_its_euler_steps(tmp_path):
     # the leap needs the step before's velocities and densities: the checkpoint carries them
     args = [a.replace("0.04", "0.05") for a in ARGS] + ["--set", 'time.scheme="verlet"',
-                                                         "--set", "time.verlet_steps=7"]
+                                                         "--set", "time.verlet_steps=13"]
     ref = tmp_path / "ref"
     r = subprocess.run(CMD + ["run", *args, "--out", str(ref)], capture_output=True, text=True,
                        timeout=600)
@@ -86,7 +86,7 @@ def test_verlet_resumes_bit_for_bit_from_a_checkpoint_between_its_euler_steps(tm
     import json
     steps = json.loads((out / "summary.json").read_text())["steps"]
     ck = sorted((out / "checkpoints").glob("ckpt_*.npz"))
-    assert ck and int(ck[-1].stem.split("_")[1]) % 7 != 0, (steps, ck[-1].name)
+    assert ck and int(ck[-1].stem.split("_")[1]) % 13 != 0, (steps, ck[-1].name)
     r = subprocess.run(CMD + ["run", "--resume", str(out), "--set", "end_time=0.5", "--no-progress"],
                        capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr

@@ -16,7 +16,7 @@ def test_validate_dambreak_writes_a_report_and_reuses_the_run(tmp_path):
     assert "front" in r.stdout and "A_r" in r.stdout
     md = (rep / "report.md").read_text()
     assert "| front | front |" in md and "peak horizontal force" in md and "| particles |" in md
-    assert "| numerics | h = 2 spacings, dbc walls, MLS filter every 30 steps" in md
+    assert "| numerics | preset coastal, h = 2 spacings, mdbc walls (carried pressure), density diffusion 0.1" in md
     assert (rep / "gauges.png").stat().st_size > 3_000 and (rep / "snapshots.png").is_file()
     assert (rep / "series.png").stat().st_size > 3_000 and "![series](series.png)" in md  # the force
     mtime = (run_dir / "probes.nc").stat().st_mtime

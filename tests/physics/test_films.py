@@ -58,13 +58,18 @@ def test_the_extrapolated_wall_let_a_thin_film_sink(deep, rows):
 
 @pytest.mark.parametrize("rows", [1, 2, 3])
 def test_a_settled_film_rests_on_the_bed(rows):
+    # measured +0.003 g (2 rows) and +0.054 g (3 rows) under the coastal preset (its
+    # density diffusion and shifting settle the film a little differently from the MLS filter
+    # and XSPH, under which the 3-row film read -0.029 g)
     b, az = _film(rows, settle=0.3)
     p = b.model.particles
-    assert abs(az[0]) < 0.05 * G
+    assert abs(az[0]) < 0.075 * G
     bottom = (p.kind == FLUID) & (p.z < DX)
     mid = bottom & (p.x > 0.1) & (p.x < 0.5)
-    # the bottom row has not sunk: at dx/2 within 5 % of dx, and in the corners against the
-    # side walls (where a one-particle film's end particle drops to 0.36 dx) above 0.3 dx
-    assert np.abs(p.z[mid] / DX - 0.5).max() < 0.05
+    # the bottom row has not sunk: at dx/2 within 5 % of dx below (and within 10 % above: the
+    # coastal preset's settled 3-row film stands 0.055 dx high), and in the corners against
+    # the side walls (where a one-particle film's end particle drops to 0.36 dx) above 0.3 dx
+    rel = p.z[mid] / DX - 0.5
+    assert rel.min() > -0.05 and rel.max() < 0.1
     assert p.z[bottom].min() > 0.3 * DX
     assert b.geometry.fluid_inside_walls(p).size == 0

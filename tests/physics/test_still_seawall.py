@@ -3,8 +3,10 @@
 What is asserted, and why not more: the gauges must read the still-water level the particles
 represent within dx/2, the water behind the sea wall must stay dry, the overtopped volume must
 stay zero, the force on the sea wall must match hydrostatics, and the water as a whole must stay
-still - 90 % of the particles slower than 2.5 % of sqrt(g h) after 2 s (2 % before the default
-kernel became h = 2.0 dx, which measures 2.2 %), the median below 0.5 %.
+still - 90 % of the particles slower than 2.5 % of sqrt(g h) after 2 s under the dynamic
+boundary (2.2 % measured at h = 2.0 dx) and under mDBC on stairs (1.1 %), 5 % under the coastal
+default, mDBC with its rows along the faces (4.1 %: the current up the 1:2 face), the median
+below 0.5 % (1.5 % under the coastal default, which measures 0.9 %).
 The largest speed is only bounded at 15 % of sqrt(g h) (measured 11 % with the default
 h = 2.0 dx, 6 % with 1.4 dx; 11 % of the particles exceed 2 %): next to the 1:2 seaward face the dynamic boundary particles and the
 symmetric pressure gradient (Eq. 5) drive a persistent spurious current of 0.05-0.3 m/s in a thin
@@ -24,10 +26,20 @@ from coastsph.app.runner import run_case
 CASE = Path(__file__).parents[1] / "data" / "cases" / "still_seawall.toml"
 
 
-@pytest.fixture(scope="module")
-def still():
-    case = load_case(CASE, ["output.vtk={}", "output.images={}"])
-    return run_case(case)
+#: the walls run: the coastal default (mDBC, layers along the faces), mDBC with the faces rounded
+#: to the lattice, and the dynamic boundary (the paper preset's walls); each with its bounds on
+#: the 90th percentile and the median of the speed after 2 s, in sqrt(g h) (measured: 4.1 % and
+#: 0.9 %, 1.1 % and 0.1 %, 2.2 % and under 0.5 %)
+WALLS = {"coastal": ([], 0.05, 0.015), "stairs": (['physics.boundary_layout="stairs"'], 0.025, 0.005),
+         "dbc": (['physics.boundary="dbc"'], 0.025, 0.005)}
+
+
+@pytest.fixture(scope="module", params=list(WALLS))
+def still(request):
+    case = load_case(CASE, ["output.vtk={}", "output.images={}", *WALLS[request.param][0]])
+    res = run_case(case)
+    res.walls = request.param
+    return res
 
 
 def test_water_stays_still(still):
@@ -41,10 +53,11 @@ def test_water_stays_still(still):
           f"median {np.median(speed):.5f} m/s, {np.mean(speed > 0.02 * c):.1%} above 2% of "
           f"sqrt(gh) = {0.02 * c:.4f} m/s")
     assert m.time == pytest.approx(2.0)
-    # 2.2 % of sqrt(gh) with the default h = 2.0 dx (under 2 % at 1.4 dx): the wider kernel lets
-    # the water next to the slope and the wall move a little more (docs/validation/fidelity.md)
-    assert q90 < 0.025 * c
-    assert np.median(speed) < 0.005 * c
+    # the dynamic boundary: 2.2 % of sqrt(gh) at h = 2.0 dx (under 2 % at 1.4 dx); mDBC with its
+    # rows along the 1:2 face (the coastal default) drives a current up the face, 4.1 %, which
+    # the stairs layout removes, 1.1 % (docs/validation.md, the coastal preset's shortfalls)
+    assert q90 < WALLS[still.walls][1] * c
+    assert np.median(speed) < WALLS[still.walls][2] * c
     # the spurious current along the 1:2 face is stronger with the wider default kernel: 11 % of
     # sqrt(gh) (0.18 m/s) at h = 2.0 dx against 6 % at 1.4 dx, the walls' shortfall that modified
     # dynamic boundaries are to remove

@@ -149,21 +149,28 @@ def test_shepard_probe_reads_low_on_the_bed_under_dbc(dbc):
     assert got < 0.985 * 1000 * G * lv
 
 
-def test_stairs_hold_still_water_on_a_slope():
+@pytest.mark.parametrize("boundary, bound_max", [("dbc", 0.01), ("mdbc", 0.1)])
+def test_stairs_hold_still_water_on_a_slope(boundary, bound_max):
     # a 1:1 face rising through the surface: with the wall particles in rows along the face
     # ('layers') a current runs up it (0.37 m/s after 2 s, docs/validation/walls.md); with the
-    # face rounded to the fluid's lattice ('stairs') the water stays still (measured 0.006 m/s)
+    # face rounded to the fluid's lattice ('stairs') the water stays still: under the dynamic
+    # boundary everywhere (measured 0.006 m/s); under mDBC (the coastal default) the body of the
+    # water (90 % of it below 0.004 m/s) but not its edge on the face, where the fastest
+    # particle moves at 0.14 m/s (8 % of sqrt(g h)) with or without shifting, density diffusion
+    # or XSPH: the shortfall docs/validation.md names
     case = validate_case({
         "name": "slope", "spacing": DX, "end_time": 1.0, "flume": {"length": 0.6, "height": 0.45},
         "water": {"level": DEPTH, "settle_time": 0.3},
         "structures": [{"type": "seawall", "name": "beach", "toe": 0.2, "crest_height": 0.36,
                         "seaward_slope": 1.0, "crest_width": 0.039, "landward_slope": 0.0}],
-        "physics": {"boundary_layout": "stairs"}})
+        "physics": {"boundary_layout": "stairs", "boundary": boundary}})
     b = build(case)
     m = b.model
     Simulation(m, stop_time=1.0).run()
     p = m.particles
     fl = p.kind == FLUID
-    vmax = float(np.hypot(p.u[fl], p.w[fl]).max())
-    print(f"\nstairs, 1:1 face: largest speed {vmax:.4f} m/s")
-    assert vmax < 0.01 * math.sqrt(G * DEPTH)
+    speed = np.hypot(p.u[fl], p.w[fl])
+    vmax = float(speed.max())
+    print(f"\nstairs, 1:1 face, {boundary}: largest speed {vmax:.4f} m/s")
+    assert vmax < bound_max * math.sqrt(G * DEPTH)
+    assert np.percentile(speed, 90) < 0.005 * math.sqrt(G * DEPTH)

@@ -1,13 +1,13 @@
 """The density the particles carry against the kernel sum of their positions
 (docs/validation/packing.md): continuity alone keeps their difference fixed, particle by particle;
-XSPH, the density filter, shifting and mDBC's mirrored wall velocity break that tie unless
-``physics.xsph_continuity``, ``physics.filter_mean_preserving``, ``physics.shifting_continuity``
-and ``physics.wall_continuity = "wall"`` put it back."""
+XSPH, the density filter, shifting and mDBC's mirrored wall velocity break that tie; the coastal
+preset keeps it (no XSPH, no filter, ``physics.shifting_continuity`` and
+``physics.wall_continuity = "wall"``)."""
 
 import numpy as np
 import pytest
 
-from coastsph.sph.filters import density_filter, remove_local_mean
+from coastsph.sph.filters import density_filter
 from coastsph.sph.kernels import kernel_sum
 from coastsph.sph.neighbours import Grid, sort_by_cell
 from coastsph.sph.particles import FIXED, FLUID
@@ -30,31 +30,33 @@ def _offset_drift(model, steps=150, dt=2e-4):
 
 
 @pytest.mark.parametrize("overrides, tied", [
-    (("physics.xsph_eps=0",), True),
+    ((), True),                                              # the coastal preset as it is
+    (('physics.boundary="dbc"', 'physics.shifting="none"'), True),
     (("physics.xsph_eps=0.5",), False),
-    (("physics.xsph_eps=0.5", "physics.xsph_continuity=true"), True),
-    (("physics.xsph_eps=0", 'physics.shifting="fickian"'), False),
+    (("physics.xsph_eps=0", 'physics.shifting="fickian"', "physics.shifting_continuity=false"),
+     False),
     (("physics.xsph_eps=0", 'physics.shifting="fickian"', "physics.shifting_continuity=true"),
      True),
     (("physics.xsph_eps=0", 'physics.shifting="fickian"', "physics.shifting_continuity=true",
       'time.scheme="verlet"'), True),
     (("physics.xsph_eps=0", 'physics.boundary="mdbc"', 'physics.wall_continuity="mirrored"'), False),
     (("physics.xsph_eps=0", 'physics.boundary="mdbc"'), True),
-    (("physics.xsph_eps=0.5", 'physics.boundary="mdbc"', 'physics.shifting="fickian"',
-      "physics.shifting_continuity=true", "physics.xsph_continuity=true"), True),
 ])
 def test_continuity_keeps_density_tied_to_thekernel_sum(dambreak_model, overrides, tied):
     """Without a filter, the carried density follows the kernel sum exactly (the continuity
     equation is its time derivative) unless the particles move in a way continuity does not
-    see: with XSPH velocities, by shifts, or (under mDBC) past walls whose velocity continuity
-    takes as the mirrored flow's (``physics.wall_continuity = "mirrored"``); each remedy puts
-    the tie back."""
-    m = dambreak_model(0.05, "end_time=0.05", 'physics.density_filter="none"', *overrides)
+    see: with XSPH velocities, by shifts continuity is not told of, or (under mDBC) past walls
+    whose velocity continuity takes as the mirrored flow's (``physics.wall_continuity =
+    "mirrored"``).  The coastal preset (mDBC, shifting in continuity, no XSPH) keeps the tie;
+    its density diffusion is a flux between particles, not a motion, so it is off here to
+    isolate the tie (the diffusion's own conservation is tested in test_terms)."""
+    m = dambreak_model(0.05, "end_time=0.05", 'physics.density_filter="none"',
+                       "physics.density_diffusion=0", *overrides)
     d = np.abs(_offset_drift(m))
     if tied:
         assert d.max() < 0.05          # kg/m^3, over 150 steps of a collapsing column
     else:
-        assert d.max() > 0.5           # kg/m^3
+        assert d.max() > 0.25          # kg/m^3, five times the tied bound
 
 
 DX = 0.01
@@ -84,57 +86,36 @@ def _block(seed=0, nx=30, nz=24, jitter=0.25):
     return x, z, rho, mass, kind, cs, grid, interior
 
 
-def _filter(b, mean_preserving):
+def _filter(b):
     x, z, rho, mass, kind, cs, grid, _ = b
     out = np.empty_like(rho)
     density_filter(x, z, rho, mass, kind, cs, grid.xmin, grid.zmin, grid.cell, grid.ncx,
                    grid.ncz, H, True, out)
-    if mean_preserving:
-        remove_local_mean(x, z, rho, mass, kind, cs, grid.xmin, grid.zmin, grid.cell, grid.ncx,
-                          grid.ncz, H, out, np.empty_like(rho), np.empty_like(rho))
     return out
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2])
-def test_mean_preserving_filter_removes_the_bias_not_the_smoothing(seed):
-    """Where the particles crowd the kernel sum is high; the plain MLS filter pulls the crowded
-    particles' density down and on average lowers it, the mean-preserving one keeps the mean
-    and still takes out most of the particle-to-particle scatter."""
+def test_the_mls_filter_lowers_the_density_of_crowded_particles(seed):
+    """Why the coastal preset has no filter: where the particles crowd the kernel sum is high,
+    and the plain MLS filter pulls the crowded particles' density down, lowering the
+    mass-weighted mean at every application (so the particles crowd further to make it up),
+    while it takes out most of the particle-to-particle scatter."""
     b = _block(seed)
     rho, mass, kind, interior = b[2], b[3], b[4], b[7]
     fl = kind == FLUID
-    plain = _filter(b, False) - rho
-    kept = _filter(b, True) - rho
-    # over the whole fluid the mean-preserving filter changes no mass-weighted density at all
+    plain = _filter(b) - rho
     assert (mass * plain)[fl].sum() / mass[fl].sum() < -0.4                 # kg/m^3
-    assert abs((mass * kept)[fl].sum() / mass[fl].sum()) < 1e-9
-    # and in the interior nearly none
     assert plain[interior].mean() < -0.5
-    assert abs(kept[interior].mean()) < 0.3 * abs(plain[interior].mean())
-    # the scatter: both filters reduce it, the mean-preserving one somewhat less
-    s0 = rho[interior].std()
-    assert (rho + plain)[interior].std() < 0.6 * s0
-    assert (rho + kept)[interior].std() < 0.8 * s0
-    assert np.array_equal((rho + kept)[~fl], rho[~fl])        # walls untouched
-
-
-def test_mean_preserving_filter_keeps_a_linear_field():
-    """A field the MLS filter reproduces needs no correction, so none is added."""
-    b = list(_block())
-    x, z = b[0], b[1]
-    b[2] = 1000.0 + 30.0 * x - 20.0 * z
-    out = _filter(b, True)
-    fl = b[4] == FLUID
-    np.testing.assert_allclose(out[fl], b[2][fl], rtol=1e-9)
+    assert (rho + plain)[interior].std() < 0.6 * rho[interior].std()
+    assert np.array_equal((rho + plain)[~fl], rho[~fl])        # walls untouched
 
 
 def test_the_remedies_resume_bit_for_bit(dambreak_model, tmp_path):
-    """The options keep a run's sums in a fixed order: a checkpointed run continues exactly."""
+    """The coastal preset (with a filter added, to cross a filter step) keeps a run's sums in
+    a fixed order: a checkpointed run continues exactly."""
     from coastsph import Simulation
     from coastsph.output import checkpoint as ckpt
-    on = ("physics.xsph_continuity=true", "physics.filter_mean_preserving=true",
-          'physics.boundary="mdbc"', 'physics.wall_continuity="wall"',
-          'physics.shifting="fickian"', "physics.shifting_continuity=true")
+    on = ('physics.density_filter="mls"',)
     m = dambreak_model(0.1, *on)
     sim = Simulation(m, stop_iteration=30)
     sim.run()

@@ -34,17 +34,17 @@ def test_no_table_without_overtopping_or_force():
     assert _per_wave_table(ds, t, 0.0, 1.0, 2) == []
 
 
-def test_numerics_line_names_the_density_ties():
-    """A report's numerics line says which of the four density ties a run used."""
+def test_numerics_line_names_the_preset_and_its_departures():
+    """A report's numerics line names the preset and the keys a reader needs to reproduce it."""
     from coastsph.sph.settings import PhysicsParams
     from coastsph.app.validate import numerics
-    plain = numerics(PhysicsParams(boundary="mdbc", shifting="fickian",
-                                   wall_continuity="mirrored"))
-    assert "mean-preserving" not in plain and "in continuity" not in plain
-    assert "continuity with the mirrored flow" in plain and "(carried pressure)" in plain
-    tied = numerics(PhysicsParams(boundary="mdbc", shifting="fickian", xsph_continuity=True,
-                                  filter_mean_preserving=True, shifting_continuity=True))
-    assert "(mean-preserving)" in tied
-    assert "XSPH 0.5 (in continuity too)" in tied
-    assert "fickian shifting (in continuity too)" in tied
-    assert "mirrored" not in tied
+    coastal = numerics(PhysicsParams())
+    assert coastal.startswith("preset coastal, h = 2 spacings, mdbc walls (carried pressure)")
+    assert "density diffusion 0.1" in coastal and "fickian shifting (in continuity too)" in coastal
+    assert "XSPH" not in coastal and "filter" not in coastal
+    paper = numerics(PhysicsParams(preset="paper"))
+    assert paper.startswith("preset paper, h = 1.3 spacings, dbc walls, MLS filter every 30 steps")
+    assert "XSPH 0.5" in paper and "shifting" not in paper and "diffusion" not in paper
+    mirrored = numerics(PhysicsParams(wall_continuity="mirrored", shifting_continuity=False))
+    assert "continuity with the mirrored flow" in mirrored
+    assert "fickian shifting" in mirrored and "(in continuity too)" not in mirrored

@@ -118,7 +118,7 @@ def test_shift_is_capped():
 
 
 def test_model_applies_shifting(dambreak_model):
-    m0 = dambreak_model(0.05, "end_time=0.05")
+    m0 = dambreak_model(0.05, "end_time=0.05", 'physics.shifting="none"')
     m1 = dambreak_model(0.05, "end_time=0.05", 'physics.shifting="fickian"')
     for m in (m0, m1):
         for _ in range(40):

@@ -138,9 +138,10 @@ def test_filter_interval_filters_once_per_interval_of_simulated_time(dambreak_mo
     crosses a multiple of the interval, whatever dt is, and instead of every filter_every steps."""
     from coastsph.simulation.loop import Simulation
     for dt in (2.0e-4, 3.1e-4):
-        m = dambreak_model(0.1, "physics.filter_interval=0.0025", settle=False)
+        m = dambreak_model(0.1, 'physics.density_filter="mls"', "physics.filter_interval=0.0025",
+                           settle=False)
         Simulation(m, stop_time=0.02, dt=dt).run()
         assert m.filter_applications == 8                # at 0.0025, 0.005, ..., 0.02 s
-    m = dambreak_model(0.1, settle=False)                # the step rule: every 30 steps
+    m = dambreak_model(0.1, 'physics.density_filter="mls"', settle=False)   # every 30 steps
     Simulation(m, stop_iteration=95, dt=2.0e-4).run()
     assert m.filter_applications == 3

@@ -77,12 +77,43 @@ def test_file_paddle_interpolates_and_holds():
     assert f.motion(3.0) == (pytest.approx(0.0), 0.0)
 
 
+def test_exact_solitary_piston_moves_with_the_exact_waves_flux():
+    """The exact paddle's velocity is c eta / (d + eta) of the exact wave at its own position,
+    its stroke the wave's volume over the depth, and it is smooth, forward only and stops."""
+    from coastsph.waves.solitary_exact import solve
+    from coastsph.wavemakers.solitary import ExactSolitaryPiston
+    H, h = 0.07, 0.2
+    s = ExactSolitaryPiston(H, h)
+    wave = solve(H, h)
+    assert s.c == pytest.approx(wave.celerity, rel=1e-12)
+    assert s.motion(0.0) == (0.0, 0.0)
+    grid = np.linspace(-wave.half_length, wave.half_length, 20001)
+    volume = float(np.sum(wave.elevation(grid)) * (grid[1] - grid[0]))
+    assert s.stroke == pytest.approx(volume / h, rel=2e-3)
+    # against Eq. 17-18: the same rule with the KdV wave makes a longer stroke (more volume)
+    assert SolitaryPiston(H, h).stroke > 1.05 * s.stroke
+    ts = np.linspace(0.0, s._tau[-1] + 0.5, 801)
+    X = np.array([s.motion(t)[0] for t in ts])
+    U = np.array([s.motion(t)[1] for t in ts])
+    assert np.all(np.diff(X) >= -1e-12) and s.motion(ts[-1]) == (s.stroke, 0.0)
+    # U is dX/dt, and at every time the flux of the wave at the paddle
+    k = slice(1, -1)
+    np.testing.assert_allclose(U[k], np.gradient(X, ts)[k], atol=2e-3)
+    for t in (0.8, s.crest_time, 1.6):
+        x, u = s.motion(t)
+        eta = float(wave.elevation(np.array([x]), x_crest=s.c * t - s.s0)[0])
+        assert u == pytest.approx(s.c * eta / (h + eta), rel=1e-4, abs=1e-6)
+    x, u = s.motion(s.crest_time)                       # fastest where the crest passes
+    assert u == pytest.approx(s.c * H / (h + H), rel=2e-3)
+
+
 BASE = {"spacing": 0.02, "flume": {"length": 6.0, "height": 0.5}, "water": {"level": 0.2}}
 
 
 @pytest.mark.parametrize("wm, msg", [
     ({"wave": "solitary", "height": 0.25}, "wavemaker.height = 0.25 m is not smaller than the water depth"),
     ({"wave": "solitary", "height": 0.17}, "breaks at the paddle"),
+    ({"wave": "solitary", "height": 0.152}, "the exact solitary wave is solved up to H/h = 0.75"),
     ({"wave": "regular", "height": 0.1, "period": 0.6}, "Miche limit"),
     ({"wave": "regular", "height": 0.05}, "period"),
     ({"wave": "file"}, "file"),
@@ -200,7 +231,7 @@ def test_the_registry_builds_each_maker_from_its_config(tmp_path):
     for name, cfg in cfgs.items():
         assert cfg.wave == name and isinstance(cfg, WaveMakerConfig)
         m = make_wavemaker(cfg, site)
-        assert type(m) is REGISTRY[name] and REGISTRY[name].config is type(cfg)
+        assert isinstance(m, REGISTRY[name]) and REGISTRY[name].config is type(cfg)
         assert m.x_face == 0.1 and m.motion(0.0) == (0.0, 0.0)
     s = make_wavemaker(cfgs["solitary"], site)
     assert s.height == 0.05 and s.depth == 0.3

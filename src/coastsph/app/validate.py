@@ -123,17 +123,16 @@ def numerics(ph) -> str:
     walls = f"{ph.boundary} walls"
     if ph.boundary == "mdbc":
         walls += f" ({ph.wall_pressure} pressure)"
-    parts = [f"h = {ph.h_factor:g} spacings", walls]
+    parts = [f"preset {ph.preset}", f"h = {ph.h_factor:g} spacings", walls]
     if ph.density_filter != "none":
         every = (f"every {ph.filter_interval:g} s" if ph.filter_interval is not None
                  else f"every {ph.filter_every} steps")
-        parts.append(f"{ph.density_filter.upper()} filter {every}"
-                     + (" (mean-preserving)" if ph.filter_mean_preserving else ""))
+        parts.append(f"{ph.density_filter.upper()} filter {every}")
     if ph.density_diffusion > 0:
         parts.append(f"density diffusion {ph.density_diffusion:g}")
     parts.append(f"{ph.viscosity} viscosity" + (" + SPS" if ph.sps else ""))
     if ph.xsph_eps > 0:
-        parts.append(f"XSPH {ph.xsph_eps:g}" + (" (in continuity too)" if ph.xsph_continuity else ""))
+        parts.append(f"XSPH {ph.xsph_eps:g}")
     if ph.boundary == "mdbc" and ph.wall_continuity != "wall":
         parts.append("continuity with the mirrored flow")
     if ph.shifting != "none":

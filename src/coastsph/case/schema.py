@@ -27,6 +27,8 @@ from ..probes.points import PressureConfig as PressureProbe  # noqa: F401
 from ..probes.points import VelocityConfig as VelocityProbe  # noqa: F401
 from ..probes.structures import ForceConfig as ForceProbe  # noqa: F401
 from ..probes.structures import OvertoppingConfig as OvertoppingProbe  # noqa: F401
+from ..sph.presets import DEFAULT as DEFAULT_PRESET
+from ..sph.presets import PRESETS, fill
 from ..sph.settings import PhysicsParams, TimeParams
 from ..wavemakers import WAVEMAKER_CONFIG_UNION, WaveMakerConfig  # noqa: F401 (re-export)
 
@@ -267,6 +269,28 @@ class Case(StrictModel):
     output: OutputConfig = Field(default_factory=OutputConfig)
     validation: ValidationConfig = Field(default_factory=ValidationConfig)
     design: DesignConfig = Field(default_factory=DesignConfig)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _preset(cls, data):
+        """``physics.preset`` reaches beyond ``[physics]``: its time-step keys fill ``[time]``
+        and its solitary-piston motion ``wavemaker.motion``, under the keys the case gives
+        itself (:mod:`coastsph.sph.presets`)."""
+        if not isinstance(data, dict):
+            return data
+        phys = data.get("physics")
+        name = (phys.get("preset", DEFAULT_PRESET) if isinstance(phys, dict)
+                else getattr(phys, "preset", DEFAULT_PRESET))
+        if name not in PRESETS:
+            return data              # physics.preset's own validation names the choices
+        data = dict(data)
+        tm = data.get("time")
+        if isinstance(tm, dict) or tm is None:
+            data["time"] = fill(dict(tm or {}), "time", name)
+        wm = data.get("wavemaker")
+        if isinstance(wm, dict) and wm.get("wave") == "solitary" and wm.get("motion") is None:
+            data["wavemaker"] = {**wm, "motion": PRESETS[name]["solitary_motion"]}
+        return data
 
 
 def _members(ann) -> list:

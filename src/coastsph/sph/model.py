@@ -34,13 +34,13 @@ import numpy as np
 from numba import njit, prange
 
 from .eos import pressures, pressures_and_reciprocals, tait_b
-from .filters import density_filter, remove_local_mean
+from .filters import density_filter
 from .interaction import (CellList, Options, ParticleArrays, PressureArrays, Rates, Stress,
                           build_interaction, physics_params, timestep_limits)
 from .neighbours import CELLS_PER_RADIUS, Grid, sort_by_cell
 from .settings import PhysicsParams, TimeParams, sound_speed
 from .particles import FIXED, FLUID, MOVING, Particles
-from .xsph_density import add_transport_continuity, xsph_corrections
+from .xsph_density import add_transport_continuity
 
 SKIN = 0.1  # extra cell width, in units of h: one cell sort serves until a particle drifts SKIN h/2
 
@@ -256,9 +256,7 @@ class Model:
         self.half = self.particles.copy()
         self._share_static()
         self._rho_tmp = np.zeros(n)
-        if self.physics.filter_mean_preserving:
-            self._filter_work = (np.zeros(n), np.zeros(n))
-        if self.physics.xsph_continuity or self.physics.shifting_continuity:
+        if self.physics.shifting_continuity:
             self._transport = (np.zeros(n), np.zeros(n))     # du, dw (m/s, or m for a shift)
         if self.physics.boundary == "mdbc":
             self._mdbc_state = np.zeros(n)   # per wall particle: 1 wet (first order when
@@ -371,15 +369,6 @@ class Model:
         self.interaction.force_pass(pa, pres, tau, cells, self.prm, rates, tau)
         return F
 
-    def _xsph_continuity(self, s: Particles, F: Forces) -> None:
-        """With ``physics.xsph_continuity``: add the XSPH correction's share to the density
-        rate ``F.drho`` of the evaluation on state ``s`` that advances the step (the
-        predictor-corrector's second; :mod:`coastsph.sph.xsph_density`)."""
-        if self.physics.xsph_continuity and self.physics.xsph_eps > 0:
-            du, dw = self._transport
-            xsph_corrections(s.u, s.w, F.vx, F.vz, s.kind, du, dw)
-            self._add_transport(s, du, dw, F.drho)
-
     def _add_transport(self, s: Particles, du, dw, out) -> None:
         """out += the share of continuity of the motion (du, dw) continuity did not see
         (:func:`coastsph.sph.xsph_density.add_transport_continuity`)."""
@@ -390,9 +379,6 @@ class Model:
         g = self.grid
         density_filter(p.x, p.z, p.rho, p.mass, p.kind, self.cell_start, g.xmin, g.zmin, g.cell,
                        g.ncx, g.ncz, self.h, self.physics.density_filter == "mls", self._rho_tmp)
-        if self.physics.filter_mean_preserving:
-            remove_local_mean(p.x, p.z, p.rho, p.mass, p.kind, self.cell_start, g.xmin, g.zmin,
-                              g.cell, g.ncx, g.ncz, self.h, self._rho_tmp, *self._filter_work)
         p.rho, self._rho_tmp = self._rho_tmp, p.rho
         self.filter_applications += 1
 
@@ -520,7 +506,6 @@ class Model:
             # a particle moved too far for the cell lists: re-sort on state*
             self._sort(half, by=half)
         F = self.compute_forces(half)
-        self._xsph_continuity(half, F)
         s = State.of(p)
         _advance(s, p.kind, _rates(F), dt, ph.rho0, s)
         self._finish_step(t0, dt, F, half.rho, None)
@@ -539,7 +524,6 @@ class Model:
         self._filter_by_steps()
         t0 = self.time
         F = self.compute_forces(p)
-        self._xsph_continuity(p, F)
         euler = (self._verlet_euler or self.filter_applications != filters
                  or self.iteration % self.time_params.verlet_steps == 0)
         _verlet(State.of(p), State.of(prev), p.kind, _rates(F), dt, euler, ph.rho0)

@@ -14,12 +14,30 @@ from typing import Literal
 from pydantic import model_validator
 
 from ..config.fields import StrictModel, param
+from .presets import DEFAULT as DEFAULT_PRESET
+from .presets import PRESETS, fill
 
 _f = param  # the field helper (coastsph.config.fields.param) under its short local name
 
 
 class PhysicsParams(StrictModel):
-    """The WCSPH-LES model of Mahmoudi et al. (2014); equation numbers are the paper's."""
+    """The WCSPH-LES model of Mahmoudi et al. (2014) and what coastsph adds to it; equation
+    numbers are the paper's.  The defaults are the ``"coastal"`` preset; ``preset = "paper"``
+    gives the paper's own set (:mod:`coastsph.sph.presets`)."""
+
+    preset: Literal[tuple(PRESETS)] = _f(
+        DEFAULT_PRESET, "-", "numerical set the other keys default to (coastsph.sph.presets): "
+        "'coastal' (these defaults: mDBC walls, density diffusion 0.1, Fickian shifting in "
+        "continuity, h = 2 spacings, adaptive dt, the exact solitary paddle) or 'paper' "
+        "(Mahmoudi et al.: h = 1.3 spacings, dynamic boundaries, MLS every 30 steps, XSPH 0.5, "
+        "fixed dt = 5e-5 s, Eq. 17-18 paddle); a key given in the case overrides its preset")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _preset(cls, data):
+        if isinstance(data, dict) and data.get("preset", DEFAULT_PRESET) in PRESETS:
+            return fill(data, "physics", data.get("preset", DEFAULT_PRESET))
+        return data
 
     rho0: float = _f(1000.0, "kg/m^3", "reference density of water (Eq. 13)", gt=0)
     gravity: float = _f(9.81, "m/s^2", "gravitational acceleration, acting along -z", ge=0)
@@ -41,22 +59,22 @@ class PhysicsParams(StrictModel):
         "evaluation (one neighbour walk per evaluation, as DualSPHysics) instead of a fresh pass")
     cs_smagorinsky: float = _f(0.12, "-", "Smagorinsky constant Cs (Eq. 7)", ge=0)
     ci_blinn: float = _f(0.00066, "-", "isotropic SPS coefficient C_I of Blinn et al. (Eq. 7)", ge=0)
-    xsph_eps: float = _f(0.5, "-", "XSPH coefficient epsilon (Eq. 11); 0 switches XSPH off", ge=0, le=1)
-    xsph_continuity: bool = _f(
-        False, "-", "continuity (Eq. 12) with the XSPH velocity the particles move with "
-        "(coastsph.sph.xsph_density), so that the density keeps following the kernel sum of the "
-        "particles' positions; false: the flow velocity, the paper's model")
+    xsph_eps: float = _f(
+        0.0, "-", "XSPH coefficient epsilon (Eq. 11; the paper's 0.5); 0 switches XSPH off, the "
+        "coastal preset: continuity does not see the XSPH velocity, so over a long record the "
+        "particles drift from the density they carry (docs/validation/packing.md)", ge=0, le=1)
     density_filter: Literal["mls", "shepard", "none"] = _f(
-        "mls", "-", "density filter: MLS (Dilts 1999), Shepard, or none")
+        "none", "-", "density filter: MLS (Dilts 1999, the paper's), Shepard, or none (the "
+        "coastal preset, whose density diffusion takes the filter's place)")
     density_diffusion: float = _f(
-        0.0, "-", "delta of the density diffusion term (Molteni & Colagrossi 2009, Fourtakas et al. "
-        "2019 hydrostatic form; DualSPHysics uses 0.1); 0 = off, the paper's model", ge=0, le=1)
+        0.1, "-", "delta of the density diffusion term (Molteni & Colagrossi 2009, Fourtakas et al. "
+        "2019 hydrostatic form; 0.1 as DualSPHysics); 0 = off, the paper's model", ge=0, le=1)
     artificial_pressure: float = _f(
         0.0, "-", "epsilon of Monaghan's (2000) artificial pressure against the tensile "
         "instability (particles clumping where the pressure is negative; 0.2 recommended); "
         "0 = off, the paper's model", ge=0, le=1)
     boundary: Literal["dbc", "mdbc"] = _f(
-        "dbc", "-", "solid walls: 'dbc' dynamic boundary particles (Crespo et al. 2007, the "
+        "mdbc", "-", "solid walls: 'dbc' dynamic boundary particles (Crespo et al. 2007, the "
         "paper's; density by continuity) or 'mdbc' (English et al. 2022: density extrapolated "
         "from the fluid at ghost nodes mirrored across the wall, coastsph.sph.mdbc)")
     boundary_layout: Literal["layers", "stairs"] = _f(
@@ -97,11 +115,11 @@ class PhysicsParams(StrictModel):
         "contact; its position is never changed: coastsph.sph.nopenetration); the number of "
         "corrections is in the run summary")
     shifting: Literal["none", "fickian"] = _f(
-        "none", "-", "particle shifting at the end of each step (coastsph.sph.shifting): 'fickian' "
-        "(Lind et al. 2012, D = A h |u| dt as Skillen et al. 2013, tangential only at the free "
-        "surface); 'none' = off, the paper's model")
+        "fickian", "-", "particle shifting at the end of each step (coastsph.sph.shifting): "
+        "'fickian' (Lind et al. 2012, D = A h |u| dt as Skillen et al. 2013, tangential only in "
+        "the free-surface region); 'none' = off, the paper's model")
     shifting_continuity: bool = _f(
-        False, "-", "add to each particle's density what continuity would for the shifts "
+        True, "-", "add to each particle's density what continuity would for the shifts "
         "(coastsph.sph.xsph_density), so that it keeps following the kernel sum of the shifted "
         "positions; false: the fields are not corrected for the shift, as DualSPHysics")
     shifting_coefficient: float = _f(2.0, "-", "A of the shifting coefficient D = A h |u| dt",
@@ -109,13 +127,6 @@ class PhysicsParams(StrictModel):
     shifting_surface: float = _f(
         1.5, "-", "position divergence below which a particle is at the free surface and is "
         "shifted along it only (2 inside the fluid in 2-D)", gt=0, lt=2)
-    filter_mean_preserving: bool = _f(
-        False, "-", "take from the density filter's correction its local mean (each particle's "
-        "correction spread over its neighbours in proportion to W; "
-        "coastsph.sph.filters.remove_local_mean), so the filter removes the density's noise but "
-        "changes no mass-weighted mean: the plain filter lowers the density of crowded "
-        "particles a little at each application and the particles crowd further to make it up "
-        "(docs/validation/packing.md); false: the plain filter, the paper's")
     filter_every: int = _f(30, "steps", "apply the density filter every N steps (0 = never)", ge=0)
     filter_interval: float | None = _f(
         None, "s", "apply the density filter every this many seconds of simulated time instead "

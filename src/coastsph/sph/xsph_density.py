@@ -1,5 +1,5 @@
-"""Continuity with the velocity the particles move with (``physics.xsph_continuity = true``;
-off by default, the paper's model).
+"""Continuity with the displacement the particles are given beyond their velocity: particle
+shifting's share in continuity (``physics.shifting_continuity``, on in the coastal preset).
 
 The continuity equation (Eq. 12) is the time derivative of the kernel sum: for particles that
 move with their velocity u,
@@ -7,26 +7,19 @@ move with their velocity u,
     d/dt sum_b m_b W_ab = sum_b m_b (u_a - u_b) . grad_a W_ab = d rho_a/dt,
 
 so a particle's density minus its kernel sum stays fixed and any crowding of the particles
-shows in the density, and so in the pressure that resists it.  With XSPH (Eq. 11) the particles
-move with u + du instead, du_a = eps sum_b m_b/rho_ab (u_b - u_a) W_ab, and the continuity
-equation no longer sees all of their motion: the kernel sum drifts away from the density the
-particles carry (docs/validation/packing.md measures this).  Taking the XSPH velocity in the
-continuity equation too restores the identity; :func:`add_transport_continuity` adds what it
-contributes,
+shows in the density, and so in the pressure that resists it.  A displacement the particles are
+given on top of their velocity (particle shifting, or XSPH's u + du, Eq. 11) is a motion the
+continuity equation does not see, and the kernel sum drifts away from the density the particles
+carry (docs/validation/packing.md measures this for XSPH, which the coastal preset therefore
+leaves off).  :func:`add_transport_continuity` adds what a displacement (du, dw) contributes,
 
     sum_b m_b (du_a - du_b) . grad_a W_ab,
 
-to every particle's density rate after the force pass.  It does so on the force evaluation
-whose rates advance the step (the predictor-corrector's second, the Verlet scheme's only one):
-the predictor's half-step density is only an intermediate, and the step's change of the kernel
-sum is the one its positions make.  One more pair walk per step, a gradient and a dot product
-per pair.  Boundary particles have du = 0 and take their share as in Eq. 12 (under mDBC their
-density is set from the fluid anyway).
-
-Particle shifting moves the particles as XSPH does, by a displacement continuity does not see;
-with ``physics.shifting_continuity`` the same sum over the shifts themselves (in m, so that it
-gives the density change) is added to the density, the gradient taken halfway through the
-shift (:meth:`coastsph.sph.model.Model.apply_shifting`).
+to every particle's density (or density rate, for a velocity).  With
+``physics.shifting_continuity`` the sum over the shifts themselves (in m, so that it gives the
+density change) is added to the density, the gradient taken halfway through the shift
+(:meth:`coastsph.sph.model.Model.apply_shifting`).  Boundary particles have du = 0 and take
+their share as in Eq. 12 (under mDBC their density is set from the fluid anyway).
 """
 
 from __future__ import annotations
@@ -112,12 +105,3 @@ def add_transport_continuity(x, z, du, dw, mass, kind, cells, h, drho):
             c_end = bounds[k + 1] - 1 if phase == 0 else bounds[k + 1]
             for c in range(c_first, c_end):
                 _sweep_column(c, x, z, du, dw, mass, kind, cells, h, alpha, drho, buf)
-
-
-@njit(parallel=True, cache=True)
-def xsph_corrections(u, w, vx, vz, kind, du, dw):
-    """du, dw = the XSPH correction vx - u, vz - w of fluid particles, 0 for boundary ones."""
-    for a in prange(u.shape[0]):
-        fl = kind[a] == FLUID
-        du[a] = vx[a] - u[a] if fl else 0.0
-        dw[a] = vz[a] - w[a] if fl else 0.0
