@@ -256,8 +256,8 @@ class Model:
         self.half = self.particles.copy()
         self._share_static()
         self._rho_tmp = np.zeros(n)
-        if self.physics.shifting_continuity:
-            self._transport = (np.zeros(n), np.zeros(n))     # du, dw (m/s, or m for a shift)
+        if self.physics.shifting != "none" and self.physics.shifting_continuity:
+            self._transport = (np.zeros(n), np.zeros(n))     # half of each shift, x and z (m)
         if self.physics.boundary == "mdbc":
             self._mdbc_state = np.zeros(n)   # per wall particle: 1 wet (first order when
             # extrapolated), 0.5 Shepard (extrapolated only), 0 dry

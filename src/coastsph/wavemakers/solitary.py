@@ -125,8 +125,10 @@ TABLE_STEPS = 4000   # RK4 steps of the paddle's table
 
 @lru_cache(maxsize=16)
 def _exact_table(height: float, depth: float, g: float):
-    """The exact wave's celerity c (m/s), its surface on a fine grid (s, eta) of distances from
-    the crest (m), and the paddle's table (tau, X) from its start (s, m)."""
+    """The paddle's table for the exact wave of ``height`` on ``depth``: (c, s0, tau, X, U,
+    volume) = the celerity (m/s), how far behind the paddle the crest starts (m), the table's
+    times from the paddle's start (s), positions (m) and velocities (m/s), and the wave's volume
+    per metre (m^2)."""
     from ..waves.solitary_exact import solve
     wave = solve(height, depth, g)
     c = wave.celerity
@@ -169,7 +171,6 @@ class ExactSolitaryPiston(SolitaryPiston):
             self.arm = self.depth
         self.c, self.s0, self._tau, self._X, self._U, self.volume = _exact_table(
             float(self.height), float(self.depth), float(self.g))
-        self.beta = 2.0 * solitary_n(self.height, self.depth)
         k = int(np.argmax(self._U))
         self.t_half = float(self._tau[k])
 
