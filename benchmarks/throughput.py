@@ -49,8 +49,11 @@ def model_bytes(model) -> int:
 EXTRA: list[str] = []   # --set overrides (e.g. physics.boundary="mdbc")
 # the benchmark's fixed set: the paper's physics with h = 1.4 dx, kept fixed so that figures stay
 # comparable across versions whatever the defaults become; --default-numerics drops it
+# (every key the defaults have changed on is pinned: since 0.4.0 the walls, diffusion and
+# shifting too, which the coastal preset sets otherwise)
 FIXED_SET = ["physics.h_factor=1.4", "physics.sps=true", "physics.xsph_eps=0.5",
-             'physics.density_filter="mls"', "physics.filter_every=30"]
+             'physics.density_filter="mls"', "physics.filter_every=30",
+             'physics.boundary="dbc"', "physics.density_diffusion=0", 'physics.shifting="none"']
 NUMERICS = ["fixed"]
 
 
