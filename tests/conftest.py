@@ -16,8 +16,14 @@ freely without touching another test's.
 from __future__ import annotations
 
 import copy
+import os
+import tempfile
 
 import pytest
+
+# the runs of the suite must not teach the user's machine record of throughputs
+# (coastsph.app.estimate): they keep theirs in a folder of their own, inherited by subprocesses
+os.environ["COASTSPH_CACHE_DIR"] = tempfile.mkdtemp(prefix="coastsph-test-cache-")
 
 from coastsph import build, load_case
 

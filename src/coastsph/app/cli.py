@@ -17,6 +17,7 @@ from ..simulation.loop import BlowUpError
 from ..config.errors import ConfigError
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
+                  rich_markup_mode=None,   # help texts as written (":b:" is not an emoji)
                   help="coastsph: WCSPH-LES simulation of waves over coastal structures (2-D).")
 
 # shorthand flags of 'coastsph run' and the case keys they set
@@ -65,10 +66,10 @@ def _load(case: str, sets: list[str], flags=()):
         _fail(f"case = {case[:200]!r}: cannot load it ({type(e).__name__})")
 
 
-def _build(c):
+def _build(c, settle: bool = True):
     from ..case.build import build
     try:
-        return build(c)
+        return build(c, settle=settle)
     except ConfigError as e:
         _fail(str(e))
 
@@ -101,8 +102,13 @@ def plot_geometry(case: str = typer.Argument(..., help=CASE_HELP),
                   set_: List[str] = typer.Option([], "--set", help=SET_HELP),
                   out: Optional[Path] = typer.Option(None, "--out", "-o",
                                                      help="PNG path (default <name>_geometry.png)"),
-                  xlim: Optional[str] = typer.Option(None, "--xlim", help="zoom: x0,x1 (m)")) -> None:
-    """Draw the set-up (particles by kind, structures, gauges) to a PNG before anything runs."""
+                  xlim: Optional[str] = typer.Option(None, "--xlim", help="zoom: x0,x1 (m)"),
+                  settle: bool = typer.Option(False, "--settle/--no-settle", help="draw the "
+                                              "still water after its settling run, as the run "
+                                              "starts from it (slower: a short simulation)"),
+                  ) -> None:
+    """Draw the set-up (particles by kind, structures, gauges) to a PNG before anything runs,
+    with the warnings and the cost estimate a run would print."""
     from ..output.plotting import plot_geometry as draw
     c = _load(case, set_)
     zoom = None
@@ -112,13 +118,20 @@ def plot_geometry(case: str = typer.Argument(..., help=CASE_HELP),
             assert len(zoom) == 2 and zoom[1] > zoom[0]
         except (ValueError, AssertionError):
             _fail(f"--xlim = {xlim!r}: expected x0,x1 with x1 > x0")
-    b = _build(c)
+    b = _build(c, settle=settle)
+    from ..case.advice import advise
+    from .estimate import estimate
+    for w in advise(b):
+        typer.echo(f"warning: {w}")
+    typer.echo(estimate(b).line())
     path = out or Path(f"{c.name}_geometry.png")
     try:
         draw(b, path, zoom)
     except OSError as e:
         _fail(f"--out = {str(path)!r}: {e.strerror or e}")
-    typer.echo(f"wrote {path} ({b.model.n} particles: {b.model.summary()['fluid']} fluid)")
+    typer.echo(f"wrote {path} ({b.model.n} particles: {b.model.summary()['fluid']} fluid"
+               + (", settled" if settle and b.settled.get("steps") else
+                  ", as placed (--settle draws them settled)") + ")")
 
 
 @app.command()
@@ -184,9 +197,8 @@ def run(
                                      vmax=hydrostatic_scale(results["MLS"].built))
             typer.echo(f"wrote {path}")
         else:
-            b = _build(c)
-            res = run_case(c, out, progress=progress, built=b, handle_signals=True,
-                           report=lambda m: typer.echo(m, err=True))
+            res = run_case(c, out, progress=progress, handle_signals=True,
+                           report=lambda m: typer.echo(m, err=True), notice=typer.echo)
             _done(res, out)
     except BlowUpError as e:
         _fail(str(e), 3)
@@ -198,8 +210,8 @@ def run(
 
 @app.command()
 def sweep(case: str = typer.Argument(..., help=CASE_HELP),
-          vary: List[str] = typer.Option([], "--vary", help="key=a:b:n (n values) or key=v1,v2 "
-                                        "(repeatable; the Cartesian product is run)"),
+          vary: List[str] = typer.Option([], "--vary", help="key=A:B:N (N values from A to "
+                                        "B) or key=V1,V2 (repeatable; the Cartesian product is run)"),
           out: Optional[Path] = typer.Option(None, "--out", "-o", help="sweep folder (default "
                                              "runs/sweep_<name>)"),
           scheduler: Optional[str] = typer.Option(None, "--scheduler", help="address of a running "
@@ -209,19 +221,23 @@ def sweep(case: str = typer.Argument(..., help=CASE_HELP),
           threads_per_worker: int = typer.Option(1, "--threads-per-worker",
                                                  help="Numba threads per member"),
           retry_failed: bool = typer.Option(False, "--retry-failed", help="run failed members again"),
+          dry_run: bool = typer.Option(False, "--dry-run", help="list the members and each one's "
+                                       "particles, steps and wall time; run and write nothing"),
           ) -> None:
-    """Run a parameter sweep as Dask tasks; gather per-member summaries into sweep.nc."""
-    from rich.console import Console
+    """Run a parameter sweep as Dask tasks (one after another where dask is not installed);
+    gather per-member summaries into sweep.nc."""
     from .sweep import run_sweep
     c = _load(case, [])
     out = out or Path("runs") / f"sweep_{c.name}"
-    con = Console(stderr=True)
+    if dry_run:
+        _dry_run(case, vary, threads_per_worker)
+        return
 
     def progress(done, running, failed, total):
-        con.print(f"members: {done} done, {running} running, {failed} failed of {total}")
+        typer.echo(f"members: {done} done, {running} running, {failed} failed of {total}", err=True)
     try:
         ds, todo = run_sweep(case, vary, out, scheduler, workers, threads_per_worker, retry_failed,
-                             progress)
+                             progress, notice=lambda m: typer.echo(f"coastsph: {m}", err=True))
     except ConfigError as e:
         _fail(str(e))
     except OSError as e:
@@ -229,6 +245,27 @@ def sweep(case: str = typer.Argument(..., help=CASE_HELP),
     st = list(ds["status"].values.ravel())
     typer.echo(f"sweep: {len(st)} members ({len(todo)} run now): {st.count('done')} done, "
                f"{st.count('failed')} failed -> {out / 'sweep.nc'}")
+
+
+def _dry_run(case: str, vary, threads: int) -> None:
+    from .estimate import _duration
+    from .sweep import dry_run
+    try:
+        rows = dry_run(case, vary, threads)
+    except ConfigError as e:
+        _fail(str(e))
+    total = 0.0
+    for r in rows:
+        vals = ", ".join(f"{k} = {v!r}" for k, v in r["values"].items())
+        if "error" in r:
+            typer.echo(f"member_{r['member']:03d}  {vals}: invalid: {r['error']}")
+            continue
+        total += r["wall_s"]
+        typer.echo(f"member_{r['member']:03d}  {vals}: {r['particles']} particles, about "
+                   f"{r['steps']} steps, about {_duration(r['wall_s'])} on {threads} thread(s)")
+    how = rows[0].get("how", "") if rows else ""
+    typer.echo(f"{len(rows)} members, about {_duration(total)} of one worker's time in all ({how}); "
+               "nothing was run or written")
 
 
 @app.command()
@@ -330,8 +367,15 @@ def _done(res, out) -> None:
                    f"{sim.model.iteration}; checkpoint written; continue with "
                    f"'coastsph run --resume {out}'", err=True)
         raise typer.Exit(130)
-    typer.echo(f"done: t = {sim.model.time:.4g} s, {sim.model.iteration} steps, "
-               f"{sim.model.n} particles, wall {sim.wall_time:.1f} s -> {out}")
+    from .results import result_lines
+    m = sim.model
+    typer.echo(f"done: t = {m.time:.4g} s, {m.iteration} steps, {m.n} particles, wall "
+               f"{sim.wall_time:.1f} s ({m.n * m.iteration / max(sim.wall_time, 1e-9):.3g} "
+               f"particle-steps/s), fluid removed {m.removed} -> {out}")
+    for line in result_lines(res.results):
+        typer.echo(f"  {line}")
+    if res.warnings:
+        typer.echo(f"  {len(res.warnings)} warning(s) before the run: see {out / 'run.log'}")
 
 
 # keys a resumed run may change: the stop time and the density-removal guard (logged in run.log)

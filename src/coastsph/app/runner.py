@@ -30,6 +30,8 @@ class RunResult:
     probes: ProbeRecorder
     snapshots: dict            # image time -> (x, z, p, kind) copies
     walls: dict = field(default_factory=dict)   # fluid inside walls (WallWatch.summary)
+    results: dict = field(default_factory=dict)  # the probes' summary (coastsph.app.results)
+    warnings: list = field(default_factory=list)  # the warnings printed before the run
 
     @property
     def model(self):
@@ -120,10 +122,15 @@ class WallWatch:
 
 def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: bool = True,
              built: Built | None = None, resume: bool = False, handle_signals: bool = False,
-             report=None) -> RunResult:
+             report=None, notice=None) -> RunResult:
     """Build and run a case.  With ``out``: probes.nc / probes.csv, VTK series (vtk/*.vtu and
     particles.pvd), PNG snapshots, checkpoints, dt.csv, summary.json (the run log: code version,
     dt statistics, wall time, counts), case.toml (the resolved case) and run.log.
+
+    Before the run (and before settling) ``notice`` is given each warning of
+    :func:`coastsph.case.advice.advise` and the cost estimate (:mod:`coastsph.app.estimate`),
+    also written to run.log; at its end the probes' summary (:mod:`coastsph.app.results`) goes
+    into summary.json and run.log.
 
     ``resume``: continue the run in ``out`` from its newest valid checkpoint (the outputs then
     continue with no sample missing or repeated).  ``handle_signals``: SIGINT/SIGTERM stop the run
@@ -133,6 +140,7 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
     from ..output import checkpoint as ckpt
     from ..case.load import case_to_toml
     report = report or (lambda msg: None)
+    notice = notice or report          # the warnings and the estimate printed before the run
     restored = None
     if resume:
         found = ckpt.load_latest(Path(out) / "checkpoints", report)
@@ -140,7 +148,21 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
             from ..config.errors import ConfigError
             raise ConfigError(f"--resume {str(out)!r}: no usable checkpoint in {out}/checkpoints")
         restored = found
-    built = built or build(case, settle=not resume)
+    settle_now = built is None and not resume
+    built = built or build(case, settle=False)
+    # the compromises the case makes, and its cost, before anything runs (and before settling)
+    from ..case.advice import advise
+    from .estimate import estimate
+    warnings = advise(built)
+    cost = estimate(built)
+    if not resume:
+        for w in warnings:
+            notice(f"warning: {w}")
+        notice(cost.line())
+    if settle_now:
+        from ..sph.settle import settle as relax
+        from ..case.build import settle_time
+        built.settled = relax(built.model, settle_time(case))
     model = built.model
     extra = {}
     if restored is not None:
@@ -246,6 +268,9 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
             if geo.represented_level is not None:
                 log.write(f"still-water level: water.level = {case.water.level} m, represented by "
                           f"the particles as {geo.represented_level:.6g} m\n")
+            for w in warnings:
+                log.write(f"warning: {w}\n")
+            log.write(cost.line() + "\n")
             if built.settled.get("steps"):
                 log.write(f"settled before t = 0: {built.settled['steps']} damped steps, residual "
                           f"speed {built.settled['vmax']:.3g} m/s set to 0\n")
@@ -258,6 +283,7 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
             sim.stop_requested = True
         for sig in (signal.SIGINT, signal.SIGTERM):
             old_handlers[sig] = signal.signal(sig, _stop)
+    results: dict = {}
     n_dr0 = len(model.density_removals)
     t0 = time.perf_counter()
     try:
@@ -279,21 +305,44 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
     finally:
         for sig, h in old_handlers.items():
             signal.signal(sig, h)
+        results = _results(case, recorder, log if out is not None else None)
         if out is not None:
             wall = time.perf_counter() - t0
-            _write_logs(sim, out, wall, __version__, case, watch.summary())
+            _write_logs(sim, out, wall, __version__, case, watch.summary(), results,
+                        built.geometry.represented_level, warnings)
             for st, tt, k, xx, zz, rr in model.density_removals[n_dr0:]:
                 log.write(f"removed {k} fluid particle(s) for density at step {st}, t = {tt:.6g} s "
                           f"(worst x = {xx:.4g} m, z = {zz:.4g} m, rho = {rr:.5g} kg/m^3)\n")
+            from .results import result_lines
+            for line in result_lines(results):
+                log.write(f"result: {line}\n")
             log.write(f"t = {model.time:.6g} s, {model.iteration} steps, wall {wall:.1f} s, "
                       f"removed particles {model.removed} ({model.removed_density} for density), "
                       f"stop: {sim.stop_reason or 'error'}\n")
             log.close()
-    return RunResult(built, sim, out, recorder, snapshots, watch.summary())
+    if sim.stop_reason == "stop_time":
+        from .estimate import record_rate, threads_now
+        record_rate(case.physics.boundary, case.physics.h_factor, threads_now(),
+                    model.n * model.iteration / sim.wall_time if sim.wall_time > 0 else 0.0,
+                    model.iteration, model.n)
+    return RunResult(built, sim, out, recorder, snapshots, watch.summary(), results, warnings)
+
+
+def _results(case, recorder, log) -> dict:
+    """The end-of-run summary of the probes (:mod:`coastsph.app.results`); a failure to make it
+    is logged, never lost with the run's outputs."""
+    from .results import run_results
+    try:
+        return run_results(case, recorder.dataset())
+    except Exception as e:       # the summary must not cost the run its outputs
+        if log is not None:
+            log.write(f"results: could not summarise the probes ({type(e).__name__}: {e})\n")
+        return {}
 
 
 def _write_logs(sim: Simulation, out: Path, wall: float, version: str, case: Case,
-                walls: dict) -> None:
+                walls: dict, results: dict | None = None, level: float | None = None,
+                warnings=()) -> None:
     m = sim.model
     dts = np.asarray(sim.dt_history)
     np.savetxt(out / "dt.csv", np.column_stack([np.cumsum(dts), dts]) if dts.size else np.zeros((0, 2)),
@@ -315,6 +364,10 @@ def _write_logs(sim: Simulation, out: Path, wall: float, version: str, case: Cas
         **walls,
         "density_removals": [list(r) for r in m.density_removals],   # (step, t, count, x, z, rho)
         "stop_reason": sim.stop_reason,
+        # the still-water level the particles represent (m; water.level moved to whole rows)
+        "water_level_represented_m": level,
+        "warnings": list(warnings),
+        "results": results or {},
         "resolved_case": json.loads(case.model_dump_json()),
     }
     (out / "summary.json").write_text(json.dumps(summary, indent=2))

@@ -7,6 +7,11 @@ task: to a ``LocalCluster`` (by default one single-threaded worker per core) or 
 cluster (``--scheduler tcp://host:8786``; start one with ``dask scheduler`` and, on each
 machine, ``dask worker tcp://host:8786 --nthreads 1``).
 
+Without dask.distributed (a plain ``pip install .``; ``pip install "coastsph[sweep]"`` brings
+it) the members run one after another in this process, and ``--scheduler`` is an error raised
+before anything is written.  ``--dry-run`` lists the members with each one's particles, steps
+and wall time (:mod:`coastsph.app.estimate`) and runs and writes nothing.
+
 Rerunning the same sweep skips finished members, resumes interrupted ones from their checkpoints
 and does not retry members that failed (``--retry-failed`` does).  A failing member records its
 error and does not stop the others.  The results are one xarray Dataset indexed by the varied
@@ -344,16 +349,62 @@ def plot_summaries(ds, out: Path) -> list[Path]:
     return paths
 
 
+def have_dask() -> bool:
+    """Whether dask.distributed can be imported (it comes with ``pip install "coastsph[sweep]"``)."""
+    try:
+        import dask.distributed  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def member_sets(m: dict) -> list[str]:
+    """A member's overrides as ``--set`` strings."""
+    return [f"{k}={_toml_value(v)}" for k, v in m.items()]
+
+
+def dry_run(case: str, vary: list[str], threads_per_worker: int = 1) -> list[dict]:
+    """The members of a sweep and each one's cost (:mod:`coastsph.app.estimate`), built but
+    not settled or run; nothing is written.  A member whose overrides make no valid case has
+    its error instead of a cost."""
+    from ..case.build import build
+    from ..case.load import load_case
+    from .estimate import estimate
+    axes = [parse_vary(v) for v in vary]
+    if not axes:
+        raise ConfigError("--vary: give at least one key to vary")
+    load_case(case)
+    rows = []
+    for i, m in enumerate(members(axes)):
+        row = {"member": i, "values": m}
+        try:
+            b = build(load_case(case, member_sets(m)), settle=False)
+            e = estimate(b, threads_per_worker)
+            row.update({"particles": e.particles, "steps": e.steps, "wall_s": e.wall_s,
+                        "how": e.how})
+        except ConfigError as err:
+            row["error"] = str(err)
+        rows.append(row)
+    return rows
+
+
 def run_sweep(case: str, vary: list[str], out: Path, scheduler: str | None = None,
               workers: int | None = None, threads_per_worker: int = 1, retry_failed: bool = False,
-              progress=None):
-    """Run (or continue) a sweep; returns the Dataset (also written to ``out/sweep.nc``)."""
+              progress=None, notice=None):
+    """Run (or continue) a sweep; returns the Dataset (also written to ``out/sweep.nc``).
+    Without dask.distributed installed the members run one after another in this process
+    (``notice`` is told so); a ``scheduler`` then is an error, raised before anything is
+    written."""
     from ..case.load import load_case
     axes = [parse_vary(v) for v in vary]
     if not axes:
         raise ConfigError("--vary: give at least one key to vary")
     mem = members(axes)
     load_case(case)                          # the base case itself must be valid
+    serial = not have_dask()
+    if serial and scheduler:
+        raise ConfigError(f"--scheduler {scheduler!r}: dask.distributed is not installed; "
+                          f"install it with: pip install \"coastsph[sweep]\"")
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     folders = [out / f"member_{i:03d}" for i in range(len(mem))]
@@ -364,7 +415,20 @@ def run_sweep(case: str, vary: list[str], out: Path, scheduler: str | None = Non
             (f / "error.txt").unlink()
     todo = [i for i, f in enumerate(folders) if member_status(f) in ("new", "partial")]
     results = {}
-    if todo:
+    if todo and serial:
+        from .estimate import threads_now
+        if notice:
+            notice(f"dask.distributed is not installed: running the {len(todo)} member(s) one "
+                   f"after another here (pip install \"coastsph[sweep]\" runs them in parallel)")
+        done = failed = 0
+        for i in todo:
+            r = run_member(str(case), member_sets(mem[i]), str(folders[i]), threads_now())
+            results[i] = r
+            done += r["status"] == "done"
+            failed += r["status"] == "failed"
+            if progress:
+                progress(done, len(todo) - done - failed, failed, len(todo))
+    elif todo:
         from dask.distributed import Client, LocalCluster, as_completed
         cluster = None
         if scheduler:
@@ -377,7 +441,7 @@ def run_sweep(case: str, vary: list[str], out: Path, scheduler: str | None = Non
         try:
             futs = {}
             for i in todo:
-                sets = [f"{k}={_toml_value(v)}" for k, v in mem[i].items()]
+                sets = member_sets(mem[i])
                 fu = client.submit(run_member, str(case), sets, str(folders[i]), threads_per_worker,
                                    key=f"coastsph-member-{out.name}-{i}", pure=False)
                 futs[fu] = i

@@ -196,7 +196,8 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
     report_dir = Path(report_dir)
     report_dir.mkdir(parents=True, exist_ok=True)
     rows = []
-    lines = [f"# {title}: {case.name}", "", case.description, "", f"Source: {case.source}", ""]
+    lines = [f"# {title}: {case.name}", ""] + ([case.description, ""] if case.description else []) \
+        + ([f"Source: {case.source}", ""] if case.source else [])
     if partial:
         last = [ln for ln in text if ln.startswith(("blow-up:", "stopped:"))]
         lines += [f"**Unfinished run: it stopped at t = {s['time_s']:.4g} s of "
@@ -215,6 +216,9 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
         n = s["no_penetration_corrections"]
         lines.append(f"| no-penetration corrections | {n} ({n / max(s['steps'], 1):.2f} a step) |")
     lines.append("")
+    if s.get("warnings"):
+        lines += ["Warnings before the run (the compromises it made; each also in run.log):", ""] \
+            + [f"- {w}" for w in s["warnings"]] + [""]
     changes = [ln for ln in text if ln.startswith(("resumed from", "case changed on resume"))]
     removals = s.get("density_removals", [])     # (step, time, count, x, z, rho) per removal
     if removals:
@@ -311,13 +315,17 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
     wm = case.wavemaker
     if wm is not None and wm.wave == "regular" and "eta" in ds:
         from ..waves import separate, zero_crossing
+        from .wave_answers import regular_record
         T = wm.period
         t = ds.time.values
-        nper = int(min(case.validation.periods, (t[-1] - 4 * T) // T))
+        t0, nper, why = regular_record(case, t)
+        if nper < 2:
+            lines += [f"No regular-wave statistics: fewer than 2 whole periods at the structure "
+                      f"({why or 'the run is too short'}).", ""]
         if nper >= 2:
-            t0 = t[-1] - nper * T
             w = t >= t0 - 1e-9
-            lines += [f"Regular-wave statistics over the last {nper} periods ({t0:.2f}-{t[-1]:.2f} s):", "",
+            lines += [f"Regular-wave statistics over the last {nper} periods ({t0:.2f}-{t[-1]:.2f} s)"
+                      + (f"; fewer than asked: {why}" if why else "") + ":", "",
                       "| gauge | x (m) | H mean (m) | a1 (m) | a2 (m) | a3 (m) |", "|---|---|---|---|---|---|"]
             names = [str(n) for n in ds["surface_gauge"].values]
             xs = [float(v) for v in ds["surface_gauge_x"].values]
@@ -346,35 +354,27 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
                         lines.append(f"Transmission coefficient at {n}: Kt = H({n}) / H_incident = "
                                      f"{z.H_mean / sp.H_incident:.3f}.")
                 lines.append("")
-            if "overtopped_volume" in ds:
-                for name in ds["overtopping_section"].values:
-                    v = ds["overtopped_volume"].sel(overtopping_section=name).values
-                    per = (float(np.interp(t[-1], t, v)) - float(np.interp(t0, t, v))) / nper
-                    lines += [f"Overtopped volume per wave at {name}: {per:.5f} m^3/m (mean of the "
-                              f"last {nper} periods).", ""]
             lines += _per_wave_table(ds, t, t0, T, nper)
     # sea states: the design answers (overtopping, run-up and loads beside the manuals)
-    design = wm is not None and getattr(wm, "wave", None) in ("irregular", "focused")
-    if design:
-        from .report import design_answers
-        dl, numbers = design_answers(case, ds, report_dir)
+    kind = getattr(wm, "wave", None) if wm is not None else None
+    if kind in ("irregular", "focused", "regular", "solitary"):
+        if kind in ("regular", "solitary"):
+            from .wave_answers import wave_answers
+            dl, numbers = wave_answers(case, ds, report_dir, s.get("water_level_represented_m"))
+        else:
+            from .report import design_answers
+            dl, numbers = design_answers(case, ds, report_dir)
         lines += dl
         (report_dir / "design.json").write_text(json.dumps(numbers, indent=1, default=float) + "\n")
         if answers is not None:
             answers.update(numbers)
-    # overtopping and forces
-    extra = []
-    if "overtopped_volume" in ds:
-        for name in ds["overtopping_section"].values:
-            v = float(ds["overtopped_volume"].sel(overtopping_section=name).values[-1])
-            extra.append(f"| overtopped volume at {name} | {v:.5f} m^3/m |")
-    if "fx" in ds:
-        for name in ds["force_probe"].values:
-            fx = ds["fx"].sel(force_probe=name).values
-            k = int(np.nanargmax(np.abs(fx)))
-            extra.append(f"| peak horizontal force {name} | {fx[k]:.1f} N/m at t = {float(ds.time[k]):.3f} s |")
-    if extra:
-        lines += ["| result | value |", "|---|---|"] + extra + [""]
+    # every probe's summary, as the run printed it at its end
+    from .results import result_lines, run_results
+    summary_lines = result_lines(run_results(case, ds))
+    if len(summary_lines) > 1:
+        lines += ["The run's summary (as printed at its end; forces are total, with the "
+                  "still-water load and the peak above it):", ""] \
+            + [f"- {ln}" for ln in summary_lines] + [""]
     # snapshots and free-surface profiles
     frames = vtk_frames(run_dir)
     snaps = case.validation.snapshot_times

@@ -79,7 +79,9 @@ def goda_wall(hmax: float, period: float, depth: float, crest: float,
     with crest ``crest`` hc (m above still water); ``base_depth`` h' and ``mound_depth`` d (m)
     default to h (a plain wall on the bed), ``depth_5h`` hb to h (a flat approach);
     ``beta_deg`` the angle of incidence from the wall's normal (deg); ``berm_width`` BM (m) the
-    mound's berm in front of the wall, for Takahashi's impulsive coefficient."""
+    mound's berm in front of the wall, for Takahashi's impulsive coefficient.  ``rho`` (kg/m^3)
+    defaults to sea water; pass a run's ``physics.rho0`` (1000) to set it beside a run, as the
+    reports do."""
     require_positive(hmax=hmax, period=period, depth=depth)
     if crest < 0:
         raise ValueError(f"crest = {crest}: the crest must be at or above still water")

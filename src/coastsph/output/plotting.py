@@ -118,24 +118,31 @@ def plot_geometry(built, path: Path, zoom: tuple | None = None) -> Path:
     geo = built.geometry
     xr = float(np.ptp(p.x))
     zr = float(np.ptp(p.z))
-    fig, ax = plt.subplots(figsize=_figsize(xr, zr), dpi=120)
+    fig, ax = plt.subplots(figsize=_figsize(xr if zoom is None else zoom[1] - zoom[0], zr),
+                           dpi=120)
     ax.set_aspect("equal")
     if zoom is not None:
         ax.set_xlim(zoom[0], zoom[1])
     size = marker_size(ax, case.spacing, xr if zoom is None else zoom[1] - zoom[0], zr)
     fl = p.kind == FLUID
     ax.scatter(p.x[fl], p.z[fl], s=size, c="tab:blue", linewidths=0, label=f"fluid ({fl.sum()})")
-    colours = plt.cm.tab10(np.linspace(0, 1, 10))
+    # structures in colours that are neither the fluid's blue nor the moving particles' red
+    colours = ["tab:green", "tab:orange", "tab:purple", "tab:brown", "tab:olive", "tab:pink",
+               "tab:cyan", "k"]
+    k = 0
     for name, gid in geo.groups.items():
         sel = (p.kind == FIXED) & (p.group == gid)
         if sel.any():
-            c = "0.5" if name == "flume" else colours[(gid + 1) % 10]
+            if name == "flume":
+                c = "0.5"
+            else:
+                c, k = colours[k % len(colours)], k + 1
             ax.scatter(p.x[sel], p.z[sel], s=size, c=[c], marker="s", linewidths=0,
                        label=f"{name} ({sel.sum()})")
     mv = p.kind == MOVING
     if mv.any():
         ax.scatter(p.x[mv], p.z[mv], s=size, c="tab:red", marker="s", linewidths=0,
-                   label=f"moving ({mv.sum()})")
+                   label=f"paddle, moving ({mv.sum()})")
     import shapely
     for name, poly in geo.structures.items():
         # the exposed surface only: the outline where it borders the wet region
@@ -159,7 +166,7 @@ def plot_geometry(built, path: Path, zoom: tuple | None = None) -> Path:
     ax.set_xlabel("x (m)")
     ax.set_ylabel("z (m)")
     ax.set_title(f"{case.name}: {built.model.n} particles, spacing {case.spacing} m", fontsize=10)
-    ax.legend(fontsize=7, loc="upper right", markerscale=3)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), markerscale=3)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
@@ -172,6 +179,39 @@ def _load_data(probe: dict) -> np.ndarray | None:
     if not f or not Path(f).is_file():
         return None
     return read_measurements(f, probe.get("data_scale", 1.0), probe.get("data_time_shift", 0.0))
+
+
+#: variables left out of the probe figure: another variable of the same probe shows them
+#: (the surface elevation z beside eta, the rate beside the cumulative volume, the run-up
+#: point's z and x beside the run-up height)
+REDUNDANT = {"elevation": "eta", "overtopping_rate": "overtopped_volume", "runup_z": "runup",
+             "runup_x": "runup"}
+#: variables drawn in one panel (same units)
+TOGETHER = (("fx", "fz"),)
+
+
+def probe_panels(ds) -> list[tuple[str, str, list[str]]]:
+    """The panels of the probe figure: (family, probe name, its variables in the panel), one
+    panel per probe and quantity, without the redundant variables, the measured one first."""
+    fams: dict = {}
+    for var in ds.data_vars:
+        if var == "removed_particles" or ds[var].ndim != 2:
+            continue
+        fams.setdefault(ds[var].dims[1], []).append(str(var))
+    panels = []
+    for fam, vars_ in fams.items():
+        keep = [v for v in vars_ if REDUNDANT.get(v) not in vars_]
+        groups, used = [], set()
+        for v in keep:
+            if v in used:
+                continue
+            tog = next((list(g) for g in TOGETHER if v in g), [v])
+            tog = [u for u in tog if u in keep]
+            used.update(tog)
+            groups.append(tog)
+        for name in ds[fam].values:
+            panels += [(fam, str(name), g) for g in groups]
+    return panels
 
 
 def plot_run(run_dir: Path, animate: bool = True, out: Path | None = None) -> list[Path]:
@@ -190,27 +230,28 @@ def plot_run(run_dir: Path, animate: bool = True, out: Path | None = None) -> li
     nc = run_dir / "probes.nc"
     if nc.is_file():
         with xr.open_dataset(nc) as ds:
-            panels = []
-            for var in ds.data_vars:
-                if var == "removed_particles" or ds[var].ndim != 2:
-                    continue
-                fam = ds[var].dims[1]
-                for name in ds[fam].values:
-                    panels.append((var, fam, str(name)))
+            panels = probe_panels(ds)
             if panels:
-                fig, axes = plt.subplots(len(panels), 1, figsize=(9, 1.9 * len(panels) + 0.6),
+                cols = 1 if len(panels) <= 8 else 2
+                rows = -(-len(panels) // cols)
+                fig, axes = plt.subplots(rows, cols, figsize=(9 * cols, 1.6 * rows + 0.6),
                                          sharex=True, squeeze=False, dpi=100)
-                for ax, (var, fam, name) in zip(axes[:, 0], panels):
-                    da = ds[var].sel({fam: name})
-                    ax.plot(ds.time, da, lw=1.0, label="coastsph")
-                    first_var = var == [v for v in ds.data_vars if fam in ds[v].dims][0]
-                    data = _load_data(probes.get(name, {})) if first_var else None
+                for ax, (fam, name, vars_) in zip(axes.T.ravel(), panels):
+                    for var in vars_:
+                        da = ds[var].sel({fam: name})
+                        ax.plot(ds.time, da, lw=1.0, label=var if len(vars_) > 1 else "coastsph")
+                    data = _load_data(probes.get(name, {}))
                     if data is not None:
                         ax.plot(data[:, 0], data[:, 1], "k.", ms=3, label="measured")
+                    if data is not None or len(vars_) > 1:
                         ax.legend(fontsize=7)
-                    ax.set_ylabel(f"{name}\n{var} ({da.attrs.get('units', '')})", fontsize=8)
+                    units = ds[vars_[0]].attrs.get("units", "")
+                    ax.set_ylabel(f"{name}\n{', '.join(vars_)} ({units})", fontsize=8)
                     ax.tick_params(labelsize=7)
-                axes[-1, 0].set_xlabel("t (s)")
+                for ax in axes.T.ravel()[len(panels):]:
+                    ax.set_visible(False)
+                for ax in axes[-1, :]:
+                    ax.set_xlabel("t (s)")
                 if ds.time.size > 1:
                     axes[-1, 0].set_xlim(float(ds.time[0]), float(ds.time[-1]))
                 fig.tight_layout()

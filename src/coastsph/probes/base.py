@@ -41,6 +41,29 @@ class ProbeConfig(StrictModel):
         does not fit ``case`` (outside the flume, an unknown structure); called by
         :func:`coastsph.case.geometry.validate_case_geometry` after the names are checked unique."""
 
+    def advise(self, built, key: str) -> list[str]:
+        """Warnings, one line each naming ``key``, where the probe fits the case but cannot read
+        what its name promises there (an overtopping section in the water, a run-up gauge on a
+        vertical face, a point the wall treatment keeps dry); printed before a run
+        (:func:`coastsph.case.advice.advise`)."""
+        return []
+
+    def _wall_distance(self, built, x: float, z: float) -> float:
+        """Distance (m) from (x, z) to the nearest wall, bed or structure surface."""
+        from shapely.geometry import Point as _P
+        return float(built.geometry.wall_surface().distance(_P(x, z)))
+
+    def _dbc_gap(self, built, key: str, dist: float, what: str) -> list[str]:
+        """The warning for a point closer than h to a wall under the dynamic boundary."""
+        ph = built.case.physics
+        h = ph.h_factor * built.case.spacing
+        if ph.boundary != "dbc" or dist >= h:
+            return []
+        return [f"{key} ({self.name!r}, {self.type}) is {dist:.3g} m from a wall, closer than "
+                f"h = {h:.3g} m: physics.boundary = 'dbc' holds the water about h off walls, so "
+                f"{what}; physics.boundary = 'mdbc' (the coastal preset) lets the water reach "
+                f"the wall"]
+
 
 class AtXConfig(ProbeConfig):
     """A probe at a vertical line x (m), inside the flume."""
@@ -172,6 +195,30 @@ class Summary:
     dim: str | None = None
 
 
+@dataclass(frozen=True)
+class Record:
+    """What the end-of-run summary of the probes reads (:meth:`Probe.results`): the record
+    ``t0``-``t1`` (s) the wave statistics and discharges are taken over, the time ``still_end``
+    (s) before which the water at the structures is still (the still-water load is the mean
+    over it), and ``particle_volume``, one fluid particle's volume per metre width (m^2)."""
+
+    t0: float
+    t1: float
+    still_end: float
+    particle_volume: float
+
+    def window(self, t) -> np.ndarray:
+        t = np.asarray(t, float)
+        return (t >= self.t0 - 1e-9) & (t <= self.t1 + 1e-9)
+
+    def still(self, t) -> np.ndarray:
+        """The samples before ``still_end`` (at least the first one)."""
+        t = np.asarray(t, float)
+        m = t <= self.still_end + 1e-9
+        m[0] = True
+        return m
+
+
 @dataclass
 class Probe:
     """A probe: ``config_model`` is its config model (whose ``type`` literal is the probe's key
@@ -184,6 +231,8 @@ class Probe:
     summaries: ClassVar[tuple[Summary, ...]] = ()
     #: the variable a measurement file is compared with (None: the probe's first variable)
     data_variable: ClassVar[str | None] = None
+    #: what :meth:`results` gives per probe: quantity -> (unit, label), in the printed order
+    result_units: ClassVar[dict[str, tuple[str, str]]] = {}
 
     config: object
     built: object
@@ -200,6 +249,13 @@ class Probe:
         """The ``summaries`` of one run from its probes dataset (xarray): name -> a float, or for
         a summary with ``dim`` a dict probe name -> float; a name left out (no such probe in
         the run) is NaN in the sweep."""
+        return {}
+
+    @classmethod
+    def results(cls, ds, rec: Record) -> dict:
+        """The end-of-run summary of this type's probes (console and ``summary.json``): probe
+        name -> {quantity: value} with the quantities of :attr:`result_units`, from the probes
+        dataset ``ds`` over the record ``rec``; {} when the run has none of them."""
         return {}
 
     @property

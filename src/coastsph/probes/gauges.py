@@ -37,6 +37,21 @@ class SurfaceConfig(AtXConfig):
     type: Literal["surface"] = "surface"
     x: float = param(..., "m", "x of the gauge")
 
+    def advise(self, built, key):
+        """Under the dynamic boundary, a gauge within h of a vertical wall face reads the gap
+        the boundary holds in front of it."""
+        geo = built.geometry
+        dx = built.case.spacing
+        h = built.case.physics.h_factor * dx
+        lv = built.case.water.level
+        if lv is None:
+            return []
+        # the nearest wall face at the still-water level, along x
+        xs = np.linspace(self.x - h, self.x + h, 41)
+        above = geo.ground(xs) >= lv
+        dist = float(np.min(np.abs(xs[above] - self.x))) if above.any() else math.inf
+        return self._dbc_gap(built, key, dist, "the surface it reads next to the wall is low")
+
 
 def _projected_kernel_table(n: int = 801) -> tuple[np.ndarray, np.ndarray]:
     """f(q) = h * integral over t of the 2-D Wendland kernel W(sqrt(s^2 + t^2)), q = s/h, on
@@ -118,6 +133,9 @@ class SurfaceGauge(Probe):
                          "gauge"))
 
     data_variable = "eta"     # measurements are elevations above the still-water level
+    result_units = {"max": ("m", "max"), "max_time": ("s", "at"),
+                    "H": ("m", "wave height H (mean)"), "H_max": ("m", "largest"),
+                    "waves": ("", "waves")}
 
     def __init__(self, config, built):
         level = built.case.water.level
@@ -150,6 +168,31 @@ class SurfaceGauge(Probe):
             hm0[str(g)] = spectrum(t, e).Hm0 if t.size > 8 else math.nan
         return {"max_elevation": top, "Hm0": hm0}
 
+    @classmethod
+    def results(cls, ds, rec):
+        """Per gauge: the largest surface elevation (above the still-water level where there is
+        one) and when; over the record, the mean and largest zero-up-crossing wave heights and
+        the number of waves."""
+        if "elevation" not in ds and "eta" not in ds:
+            return {}
+        from ..waves import zero_crossing
+        t = ds.time.values.astype(float)
+        w = rec.window(t)
+        ev = "eta" if "eta" in ds else "elevation"
+        out = {}
+        for j, g in enumerate(ds["surface_gauge"].values):
+            e = ds[ev].values[:, j].astype(float)
+            if not np.isfinite(e).any():
+                continue
+            k = int(np.nanargmax(e))
+            row = {"max": float(e[k]), "max_time": float(t[k])}
+            ew = e[w]
+            if ew.size > 8 and np.all(np.isfinite(ew)) and np.ptp(ew) > 0:
+                z = zero_crossing(t[w], ew)
+                row.update({"H": z.H_mean, "H_max": z.H_max, "waves": int(z.heights.size)})
+            out[str(g)] = row
+        return out
+
 
 class InundationGauge(Probe):
     """Water depth above the local ground (bed or structure) at x; 0 when dry."""
@@ -177,6 +220,7 @@ class FrontGauge(Probe):
 
     config_model = FrontConfig
     summaries = (Summary("max_runup", "m", "largest front position (front probes)"),)
+    result_units = {"max": ("m", "furthest x"), "max_time": ("s", "at")}
 
     def __init__(self, config, built):
         super().__init__(config, built, "front_gauge",
@@ -192,3 +236,22 @@ class FrontGauge(Probe):
     @classmethod
     def summarize(cls, ds):
         return {"max_runup": float(np.nanmax(ds["front"].values))} if "front" in ds else {}
+
+    @classmethod
+    def results(cls, ds, rec):
+        """Per front gauge: the furthest front position and when."""
+        return _largest(ds, "front", "front_gauge")
+
+
+def _largest(ds, var: str, dim: str) -> dict:
+    """Per probe of ``dim``: the largest finite value of ``var`` and its time."""
+    if var not in ds:
+        return {}
+    t = ds.time.values.astype(float)
+    out = {}
+    for j, n in enumerate(ds[dim].values):
+        y = ds[var].values[:, j].astype(float)
+        if np.isfinite(y).any():
+            k = int(np.nanargmax(y))
+            out[str(n)] = {"max": float(y[k]), "max_time": float(t[k])}
+    return out

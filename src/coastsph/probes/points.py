@@ -46,6 +46,16 @@ class PressureConfig(AtPointConfig):
         0.0, "m", "diameter of the transducer face: the pressure is averaged over a segment this "
         "long along the nearest wall (5 points); 0 = a point", ge=0)
 
+    def advise(self, built, key):
+        dist = self._wall_distance(built, self.x, self.z)
+        h = built.case.physics.h_factor * built.case.spacing
+        if self.method == "shepard" and dist < h:
+            return [f"{key} ({self.name!r}, pressure) is {dist:.3g} m from a wall with method = "
+                    f"'shepard', which reads low or dry there (the centroid of the water around "
+                    f"the point lies off the wall); the default method 'carried' reads the "
+                    f"water against the wall"]
+        return []
+
 
 class VelocityConfig(AtPointConfig):
     """Velocity (u, w) (m/s) at a point, Shepard-normalised over fluid only."""
@@ -53,6 +63,10 @@ class VelocityConfig(AtPointConfig):
     type: Literal["velocity"] = "velocity"
     x: float = param(..., "m", "x of the point")
     z: float = param(..., "m", "z of the point")
+
+    def advise(self, built, key):
+        return self._dbc_gap(built, key, self._wall_distance(built, self.x, self.z),
+                             "the probe reads little or no water")
 
 
 class PressureProbe(Probe):
@@ -66,6 +80,13 @@ class PressureProbe(Probe):
     'carried', which reach across a gap of about h)."""
 
     config_model = PressureConfig
+    result_units = {"max": ("Pa", "peak pressure"), "max_time": ("s", "at")}
+
+    @classmethod
+    def results(cls, ds, rec):
+        """Per pressure probe: the peak pressure and when."""
+        from .gauges import _largest
+        return _largest(ds, "pressure", "pressure_probe")
 
     def __init__(self, config, built):
         super().__init__(config, built, "pressure_probe",

@@ -41,6 +41,24 @@ class RunupConfig(ProbeConfig):
     def position(self):
         return 0.5 * (self.x0 + self.x1), None
 
+    def advise(self, built, key):
+        """The gauge takes the highest water within ``layer`` spacings of the ground: on a face
+        steeper than that reach (a vertical wall) the water against the face is farther than
+        that from the ground below it, and the gauge reads the water at its foot."""
+        geo = built.geometry
+        dx = built.case.spacing
+        xs = np.linspace(self.x0, self.x1, max(3, int((self.x1 - self.x0) / (0.25 * dx)) + 1))
+        gz = geo.ground(xs)
+        step = np.abs(np.diff(gz)) / np.diff(xs)
+        k = int(np.argmax(step)) if step.size else 0
+        if step.size and step[k] > 2.0 * self.layer:       # steeper than the layer's reach
+            return [f"{key} = [{self.x0}, {self.x1}] m ({self.name!r}, runup) covers a face "
+                    f"rising {step[k]:.3g} m per m at x = {xs[k]:.4g} m (a vertical wall or nearly): "
+                    f"the gauge takes water within layer = {self.layer:g} spacings of the "
+                    f"ground, so there it reads the water at the face's foot; for the run-up on "
+                    f"a vertical wall use a surface gauge half a spacing in front of it"]
+        return []
+
     def check(self, case, key: str) -> None:
         L = case.flume.length
         if self.x0 < 0 or self.x1 > L:
@@ -56,6 +74,7 @@ class RunupGauge(Probe):
     config_model = RunupConfig
     summaries = (Summary("max_runup_height", "m", "largest run-up above the still-water level "
                          "(run-up probes)"),)
+    result_units = {"max": ("m", "largest run-up above still water"), "max_time": ("s", "at")}
 
     def __init__(self, config, built):
         self.level = built.case.water.level
@@ -93,3 +112,9 @@ class RunupGauge(Probe):
             return {}
         r = ds["runup"].values
         return {"max_runup_height": float(np.nanmax(r)) if np.isfinite(r).any() else math.nan}
+
+    @classmethod
+    def results(cls, ds, rec):
+        """Per run-up gauge: the largest run-up above the still-water level and when."""
+        from .gauges import _largest
+        return _largest(ds, "runup", "runup_gauge")

@@ -21,6 +21,35 @@ class OvertoppingConfig(AtXConfig):
     type: Literal["overtopping"] = "overtopping"
     x: float = param(..., "m", "x of the section (place it at or landward of the crest)")
 
+    def advise(self, built, key):
+        """A section in the still water, or on a sea wall's seaward face, counts the water that
+        moves to and fro across it, not what passed the crest; under the dynamic boundary thin
+        overtopping sheets are held off the crest."""
+        case = built.case
+        out = []
+        lv = built.geometry.represented_level
+        g = float(built.geometry.ground(self.x))
+        crest = [(s_.name, s_.toe + s_.seaward_slope * s_.crest_height) for s_ in case.structures
+                 if s_.type == "seawall" and s_.toe <= self.x < s_.toe + s_.seaward_slope
+                 * s_.crest_height]
+        if lv is not None and g < lv:
+            out.append(f"{key}.x = {self.x} m ({self.name!r}, overtopping) stands in the still "
+                       f"water (ground z = {g:.3g} m below the level {lv:.3g} m): it counts the "
+                       f"water moving to and fro across it, not overtopping; place it at or "
+                       f"landward of the crest's seaward edge")
+        elif crest:
+            out.append(f"{key}.x = {self.x} m ({self.name!r}, overtopping) is on the seaward face "
+                       f"of {crest[0][0]!r}, seaward of its crest edge x = {crest[0][1]:.4g} m: "
+                       f"run-up that falls back counts as overtopping; place it at or landward "
+                       f"of x = {crest[0][1]:.4g} m")
+        h = case.physics.h_factor * case.spacing
+        if case.physics.boundary == "dbc":
+            out.append(f"{key} ({self.name!r}, overtopping): physics.boundary = 'dbc' holds the "
+                       f"water about h = {h:.3g} m off walls, so sheets thinner than that tear "
+                       f"or stop on a crest and the discharge is underestimated; "
+                       f"physics.boundary = 'mdbc' (the coastal preset) carries them")
+        return out
+
 
 class ForceConfig(ProbeConfig):
     """Force per metre width (N/m) that the water exerts on a named structure."""
@@ -103,6 +132,10 @@ class OvertoppingSection(Probe):
 
     config_model = OvertoppingConfig
     summaries = (Summary("overtopped_volume", "m^3/m", "final overtopped volume, largest section"),)
+    result_units = {"volume": ("m^3/m", "overtopped volume (whole run)"),
+                    "record_volume": ("m^3/m", "in the record"),
+                    "q_l_per_s_per_m": ("l/s per m", "mean discharge q"),
+                    "q_resolution_l_per_s_per_m": ("l/s per m", "one particle over the record")}
 
     def __init__(self, config, built):
         super().__init__(config, built, "overtopping_section",
@@ -138,6 +171,24 @@ class OvertoppingSection(Probe):
             return {}
         return {"overtopped_volume": float(np.nanmax(ds["overtopped_volume"].values[-1]))}
 
+    @classmethod
+    def results(cls, ds, rec):
+        """Per section: the volume over the whole run and over the record, the mean discharge q
+        over the record (l/s per m) and the smallest discharge the run resolves there, one
+        particle's volume over the record."""
+        if "overtopped_volume" not in ds:
+            return {}
+        t = ds.time.values.astype(float)
+        length = max(min(rec.t1, t[-1]) - rec.t0, 1e-12)
+        out = {}
+        for j, n in enumerate(ds["overtopping_section"].values):
+            v = np.nan_to_num(ds["overtopped_volume"].values[:, j].astype(float))
+            vr = float(np.interp(min(rec.t1, t[-1]), t, v) - np.interp(rec.t0, t, v))
+            out[str(n)] = {"volume": float(v[-1]), "record_volume": vr,
+                           "q_l_per_s_per_m": 1000.0 * vr / length,
+                           "q_resolution_l_per_s_per_m": 1000.0 * rec.particle_volume / length}
+        return out
+
 
 def heel(built, structure: str) -> tuple[float, float]:
     """The landward heel (x, z) of a structure (m): its largest x, on the bed there (the
@@ -167,6 +218,10 @@ class StructureForce(Probe):
 
     config_model = ForceConfig
     summaries = (Summary("peak_force", "N/m", "largest |fx| of any force probe"),)
+    result_units = {"peak": ("N/m", "peak horizontal force fx"), "peak_time": ("s", "at"),
+                    "still": ("N/m", "of which still water"),
+                    "peak_above_still": ("N/m", "peak above the still-water load"),
+                    "noise": ("N/m", "sample noise")}
 
     def __init__(self, config, built):
         super().__init__(config, built, "force_probe",
@@ -202,3 +257,34 @@ class StructureForce(Probe):
     @classmethod
     def summarize(cls, ds):
         return {"peak_force": float(np.nanmax(np.abs(ds["fx"].values)))} if "fx" in ds else {}
+
+    @classmethod
+    def results(cls, ds, rec):
+        """Per force probe: the peak horizontal force and when, the still-water load (the mean
+        before the waves reach the structures, ``rec.still_end``), the peak above it, and the
+        sample noise (standard deviation of the series minus its running mean over 11 samples)."""
+        if "fx" not in ds:
+            return {}
+        t = ds.time.values.astype(float)
+        out = {}
+        for j, n in enumerate(ds["force_probe"].values):
+            f = ds["fx"].values[:, j].astype(float)
+            if not np.isfinite(f).any():
+                continue
+            f0 = float(np.nanmean(f[rec.still(t)]))
+            k = int(np.nanargmax(f))
+            out[str(n)] = {"peak": float(f[k]), "peak_time": float(t[k]), "still": f0,
+                           "peak_above_still": float(f[k] - f0), "noise": series_noise(f)}
+        return out
+
+
+def series_noise(y, width: int = 11) -> float:
+    """The sample-to-sample noise of a series: the standard deviation of the series minus its
+    running mean over ``width`` samples (NaN samples dropped; NaN if too short)."""
+    y = np.asarray(y, float)
+    y = y[np.isfinite(y)]
+    if y.size < 3 * width:
+        return float("nan")
+    smooth = np.convolve(y, np.ones(width) / width, mode="same")
+    h = width // 2
+    return float(np.std((y - smooth)[h:-h]))
