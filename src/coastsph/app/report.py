@@ -415,8 +415,12 @@ def design_answers(case, ds, report_dir, rho: float | None = None) -> tuple[list
                       f"q is below what the particles resolve, one particle's volume over the "
                       f"record, {1000 * dx * dx / rec:.4f} l/s per m."]
         else:
-            lines += [f"Overtopping at {sec}: {total:.5f} m^3/m in {rec:.1f} s, mean discharge "
-                      f"q = {1000 * q:.4f} l/s per m, sampling standard error {1000 * se:.4f} l/s per m "
+            out["overtopping"]["q_resolution"] = dx * dx / rec
+            lines += [f"Overtopping at {sec}: {total:.5f} m^3/m in {rec:.1f} s"
+                      + (f" ({total / waves:.3g} m^3/m per wave)" if waves else "")
+                      + f", mean discharge "
+                      f"q = {1000 * q:.4f} l/s per m (one particle's volume over the record is "
+                      f"{1000 * dx * dx / rec:.3g} l/s per m), sampling standard error {1000 * se:.4f} l/s per m "
                       f"({len(ev)} overtopping events in {waves} waves; the error treats the events "
                       f"as independent, sqrt(sum V_i^2) / record)."]
         if can_predict:
@@ -518,11 +522,15 @@ def design_answers(case, ds, report_dir, rho: float | None = None) -> tuple[list
                   f"| | still water | largest above it | 1/{nmax} maximum above it |", "|---|---|---|---|"] + rows + [""]
         if vertical and inc is not None and depth_toe is not None and rc is not None:
             t13 = _t_third(t, eta_all[w, names.index(toe_name)]) if toe_name in names else inc.Tp
-            gl = goda_wall(1.8 * inc.Hm0, t13, depth_toe, max(rc, 0.0), rho=rho, g=g)
+            # hb, Goda's depth 5 H1/3 seaward of the wall (H1/3 taken as the incident Hm0)
+            x5 = max(s.toe - 5.0 * inc.Hm0, 0.0)
+            hb = max(level - float(bed_z(case, np.array([x5]))[0]), depth_toe)
+            gl = goda_wall(1.8 * inc.Hm0, t13, depth_toe, max(rc, 0.0), depth_5h=hb, rho=rho, g=g)
             out["goda"] = {"force": gl.force, "moment": gl.moment, "hmax": 1.8 * inc.Hm0, "period": t13,
                            "alpha2": gl.alpha2, "alpha_impulsive": gl.alpha_impulsive}
             lines += [f"Goda (2000), Hmax = 1.8 H1/3 = {1.8 * inc.Hm0:.4f} m (H1/3 taken as the incident "
-                      f"Hm0), T1/3 = {t13:.3f} s, h = {depth_toe:.3f} m, hc = {rc:.4f} m: force "
+                      f"Hm0), T1/3 = {t13:.3f} s, h = {depth_toe:.3f} m, hb = {hb:.3f} m (5 H1/3 "
+                      f"seaward), hc = {rc:.4f} m, rho = {rho:g} kg/m^3 (the run's rho0): force "
                       f"{gl.force:.1f} N/m, moment {gl.moment:.1f} N m/m about the base (the wave "
                       f"pressure above the still-water load; a plain wall on the bed, so a2 = "
                       f"{gl.alpha2:.3f} and Takahashi's impulsive coefficient aI = "

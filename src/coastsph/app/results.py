@@ -9,8 +9,9 @@ Each probe type computes its own (``Probe.results`` and ``Probe.result_units`` i
 - the record: from when the waves reach the structure (the wave maker's start and ramp plus the
   peak period's group travel, :func:`coastsph.app.report.record_window`, or ``design.start``)
   to the end of the run; the whole run for a solitary wave, a paddle file or no wave maker;
-- the still water: before the fastest linear wave, sqrt(g h) over the paddle's depth, can have
-  come from the paddle to the first structure (the first sample only without a wave maker);
+- the still water: before the fastest wave, sqrt(g (h + H)) over the paddle's depth and the wave
+  height (less a solitary wave's front), can have come from the paddle to the first structure
+  (the first sample only without a wave maker);
 - one particle's volume: spacing^2 per metre width, the smallest volume a section can count.
 """
 
@@ -34,16 +35,25 @@ def structure_x(case) -> float:
 
 def still_end(case) -> float:
     """The time (s) before which the water at the structures is still: the wave maker's start
-    plus the travel of the fastest linear wave, sqrt(g h) over the depth at the paddle, to the
-    first structure; 0 without a wave maker or with a wave already in the flume."""
+    plus the travel of the fastest wave it makes, sqrt(g (h + H)) over the depth h at the paddle
+    and the wave height H, to the first structure, less for a solitary wave the time its front
+    (down to 1e-3 H, :func:`coastsph.case.initial_wave.extent`) runs ahead of its crest; 0
+    without a wave maker or with a wave already in the flume."""
     wm = case.wavemaker
     if wm is None or case.initial_wave is not None or case.water.level is None:
         return 0.0
     from ..config.bed import bed_z
+    from ..case.advice import wave_height
     depth = case.water.level - float(bed_z(case, np.array([wm.x or 0.0]))[0])
     if depth <= 0:
         return float(wm.start_time)
-    return float(wm.start_time) + structure_x(case) / math.sqrt(case.physics.gravity * depth)
+    H = (wave_height(case) or (0.0, ""))[0]
+    c = math.sqrt(case.physics.gravity * (depth + H))
+    ahead = 0.0
+    if wm.wave == "solitary" and H > 0:
+        from ..case.initial_wave import extent
+        ahead = extent(H, depth)
+    return float(wm.start_time) + max(structure_x(case) - ahead, 0.0) / c
 
 
 def record_of(case, ds) -> tuple[Record, str]:

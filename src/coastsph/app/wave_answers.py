@@ -341,6 +341,8 @@ def wave_answers(case, ds, report_dir, level: float | None = None) -> tuple[list
                       f"design envelope calibrated on prototype walls (non-breaking and breaking "
                       f"waves outside the surf zone), not a prediction of a laboratory "
                       f"train's mean load" + ("; " + "; ".join(why) if why else "") + ".", ""]
+    _figure(report_dir, ds, t_all, t0, rc, names, out)
+    lines += ["![design series](design_series.png)", ""]
     # ---- run-up
     if "runup" in ds:
         out["runup"] = {}
@@ -361,3 +363,37 @@ def wave_answers(case, ds, report_dir, level: float | None = None) -> tuple[list
                              f"under water or misses the face (see the warnings before the run).")
         lines += [""]
     return lines, out
+
+
+def _figure(report_dir, ds, t_all, t0: float, rc, names, out: dict) -> None:
+    """``design_series.png``: the surface at each gauge with the freeboard, the overtopped
+    volume and the horizontal force with its still-water load, the record shaded."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from pathlib import Path
+    from ..output.plotting import save_report_figure
+    panels = (["eta"] if names else []) + (["overtopped_volume"] if "overtopped_volume" in ds else []) \
+        + (["fx"] if "fx" in ds else [])
+    if not panels:
+        return
+    fig, axes = plt.subplots(len(panels), 1, figsize=(9, 1.9 * len(panels) + 0.6), sharex=True,
+                             squeeze=False, dpi=90)
+    for ax, var in zip(axes[:, 0], panels):
+        fam = ds[var].dims[1]
+        for j, n in enumerate(ds[fam].values):
+            ax.plot(t_all, ds[var].values[:, j], lw=0.7, label=str(n))
+        if var == "eta" and rc is not None:
+            ax.axhline(rc, color="k", ls="--", lw=0.7, label="freeboard Rc")
+        if var == "fx":
+            for n, row in out.get("force", {}).items():
+                ax.axhline(row["still"], color="0.4", ls=":", lw=0.8, label=f"{n} still water")
+        ax.axvspan(t0, t_all[-1], color="tab:orange", alpha=0.12, lw=0)
+        units = ds[var].attrs.get("units", "")
+        ax.set_ylabel(f"{var} ({units})" if units else var, fontsize=8)
+        ax.legend(fontsize=6, ncol=3, loc="upper left")
+        ax.tick_params(labelsize=7)
+    axes[-1, 0].set_xlabel("t (s); the record shaded")
+    fig.tight_layout()
+    save_report_figure(fig, Path(report_dir) / "design_series.png")
+    plt.close(fig)
