@@ -499,27 +499,29 @@ def design_answers(case, ds, report_dir, rho: float | None = None) -> tuple[list
         pk, lag = per_wave(fx - f0)
         nmax = case.design.storm_waves
         f_n, f_how = one_in_n_maximum(pk, nmax)
-        out["force"] = {"static": f0, "peak": float(np.nanmax(fx - f0)), f"F1_{nmax}": f_n,
+        out["force"] = {"static": f0, "peak": float(np.nanmax(fx - f0)),
+                        "peak_total": float(np.nanmax(fx)), f"F1_{nmax}": f_n,
                         "method": f_how, "peaks": int(pk.size), "lag_s": lag}
         series_panels.append((f"fx {fname} (N/m)", t, fx, None))
         if focused:                      # one event: its largest, no 1/N statistics
             f_n, f_how = math.nan, "one event"
             out["force"][f"F1_{nmax}"] = math.nan
-        rows = [f"| horizontal force fx (N/m) | {f0:.1f} | {np.nanmax(fx - f0):.1f} | {_f(f_n, '{:.1f}')} ({f_how}) |"]
+        rows = [f"| horizontal force fx (N/m) | {f0:.1f} | {np.nanmax(fx):.1f} | {np.nanmax(fx - f0):.1f} | {_f(f_n, '{:.1f}')} ({f_how}) |"]
         if m_all is not None:
             m0 = float(np.nanmean(m_all[still]))
             mw = m_all[w]
             mp, _ = per_wave(mw - m0)
             m_n, m_how = one_in_n_maximum(mp, nmax) if not focused else (math.nan, "one event")
             out["moment"] = {"static": m0, "peak": float(np.nanmax(mw - m0)), f"M1_{nmax}": m_n, "method": m_how}
-            rows.append(f"| overturning moment (N m/m) | {m0:.1f} | {np.nanmax(mw - m0):.1f} | {_f(m_n, '{:.1f}')} ({m_how}) |")
+            rows.append(f"| overturning moment (N m/m) | {m0:.1f} | {np.nanmax(mw):.1f} | {np.nanmax(mw - m0):.1f} | {_f(m_n, '{:.1f}')} ({m_how}) |")
             series_panels.append((f"moment {fname} (N m/m)", t, mw, None))
         how_waves = (f"one per wave at {toe_name}, {lag:.2f} s later" if lag is not None
                      else "between the series' own up-crossings")
         lines += [f"Load on {fname}: the still-water load (the first second's mean) and, above it, the "
                   f"largest and the 1/{nmax} maximum of the {pk.size} wave-by-wave peaks ({how_waves}; "
                   "the moment about the structure's heel, positive landward).", "",
-                  f"| | still water | largest above it | 1/{nmax} maximum above it |", "|---|---|---|---|"] + rows + [""]
+                  f"| | still water | largest total | largest above still water | 1/{nmax} maximum above it |",
+                  "|---|---|---|---|---|"] + rows + [""]
         if vertical and inc is not None and depth_toe is not None and rc is not None:
             t13 = _t_third(t, eta_all[w, names.index(toe_name)]) if toe_name in names else inc.Tp
             # hb, Goda's depth 5 H1/3 seaward of the wall (H1/3 taken as the incident Hm0)
