@@ -296,18 +296,30 @@ def validate(case: str = typer.Argument(..., help=CASE_HELP),
 
 
 @app.command()
-def report(run_dir: Path = typer.Argument(..., help="a finished run folder (coastsph run --out)"),
+def report(run_dir: Path = typer.Argument(..., help="a finished run folder (coastsph run --out), "
+                                      "or a sweep folder over wavemaker.seed"),
            set_: List[str] = typer.Option([], "--set", help="design.* or validation.* keys to "
                                           "change for the report (the run is not repeated)"),
            out: Optional[Path] = typer.Option(None, "--out", "-o", help="report folder (default "
                                               "RUN_DIR/report)"),
            unfinished: bool = typer.Option(False, "--unfinished", help="report a run that "
                                            "stopped early as far as it got")) -> None:
-    """Write the report of a finished run, measurements or not: its probes, and for irregular
-    and focused waves the design answers (mean overtopping discharge, R2% run-up, wave loads
-    and their 1/250 maxima) beside EurOtop (2018) and Goda (2000)."""
+    """Write the report of a finished run, measurements or not: its probes and the design
+    answers (overtopping, run-up, wave loads) beside EurOtop (2018) and Goda (2000).  On a
+    sweep folder over wavemaker.seed only: the records pooled into one answer."""
     from ..case.load import load_case
     from .validate import validate as do
+    from .records import is_sweep, report_records
+    if not (run_dir / "case.toml").is_file() and is_sweep(run_dir):
+        # a sweep over wavemaker.seed: its records pooled into one design answer
+        if set_:
+            _fail(f"--set {set_[0]!r}: a sweep report takes no --set")
+        try:
+            path = report_records(run_dir, out or run_dir / "report")
+        except (ConfigError, FileNotFoundError) as e:
+            _fail(str(e))
+        typer.echo(f"wrote {path}")
+        return
     if not (run_dir / "case.toml").is_file():
         _fail(f"run folder {str(run_dir)!r}: not a coastsph run folder (no case.toml)")
     bad = [s for s in set_ if not s.startswith(("design.", "validation."))]

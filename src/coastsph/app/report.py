@@ -389,6 +389,9 @@ def design_answers(case, ds, report_dir, rho: float | None = None) -> tuple[list
                   f"(over the record's mean level at {toe_name}: {rc_eff:.4f} m); "
                   + ("vertical seaward face" if vertical else f"seaward slope 1:{cot:g}")
                   + (f"; depth at the toe {depth_toe:.3f} m." if depth_toe is not None else "."), ""]
+    if rc is not None:
+        out["structure"] = {"crest": crest, "Rc": rc, "Rc_mean_level": rc_eff, "slope": cot,
+                            "depth_toe": depth_toe}
     can_predict = inc is not None and rc is not None and cot is not None and rc >= 0 \
         and inc.Hm0 > 0 and math.isfinite(inc.Tm10)
     # ---- overtopping
@@ -404,7 +407,8 @@ def design_answers(case, ds, report_dir, rho: float | None = None) -> tuple[list
         q = total / rec
         se = eurotop.discharge_uncertainty([e[2] for e in ev], rec) if ev else 0.0
         out["overtopping"] = {"section": sec, "volume": total, "q": q, "q_se": se,
-                              "events": len(ev), "largest_event": max((e[2] for e in ev), default=0.0)}
+                              "events": len(ev), "largest_event": max((e[2] for e in ev), default=0.0),
+                              "event_volumes": [e[2] for e in ev]}
         series_panels.append(("overtopped volume at " + sec + " (m$^3$/m)", t, Vw - Vw[0], ev))
         if focused:
             lines += [f"Overtopping at {sec}: the group put {total:.5f} m^3/m over the crest in "
@@ -471,7 +475,8 @@ def design_answers(case, ds, report_dir, rho: float | None = None) -> tuple[list
                           + (" (the slope ends at the crest, so the run-up is cut there)" if capped else "") + "."]
         else:
             r2 = exceedance_level(peaks, waves)
-            out["runup"] = {"R2": r2, "max": top, "peaks": int(peaks.size), "capped": bool(capped)}
+            out["runup"] = {"R2": r2, "max": top, "peaks": int(peaks.size), "capped": bool(capped),
+                            "peak_list": [float(v) for v in peaks]}
             lines += [f"Run-up at {gname}: R2% = {_f(r2)} m above still water ({peaks.size} run-up "
                       f"maxima in {waves} waves; the largest {_f(top)} m)"
                       + (". The run-up reached the crest level, where the slope ends and the gauge with it, so R2% "
@@ -501,7 +506,8 @@ def design_answers(case, ds, report_dir, rho: float | None = None) -> tuple[list
         f_n, f_how = one_in_n_maximum(pk, nmax)
         out["force"] = {"static": f0, "peak": float(np.nanmax(fx - f0)),
                         "peak_total": float(np.nanmax(fx)), f"F1_{nmax}": f_n,
-                        "method": f_how, "peaks": int(pk.size), "lag_s": lag}
+                        "method": f_how, "peaks": int(pk.size), "lag_s": lag,
+                        "peak_list": [float(v) for v in pk]}
         series_panels.append((f"fx {fname} (N/m)", t, fx, None))
         if focused:                      # one event: its largest, no 1/N statistics
             f_n, f_how = math.nan, "one event"
@@ -512,7 +518,8 @@ def design_answers(case, ds, report_dir, rho: float | None = None) -> tuple[list
             mw = m_all[w]
             mp, _ = per_wave(mw - m0)
             m_n, m_how = one_in_n_maximum(mp, nmax) if not focused else (math.nan, "one event")
-            out["moment"] = {"static": m0, "peak": float(np.nanmax(mw - m0)), f"M1_{nmax}": m_n, "method": m_how}
+            out["moment"] = {"static": m0, "peak": float(np.nanmax(mw - m0)), f"M1_{nmax}": m_n,
+                             "method": m_how, "peak_list": [float(v) for v in mp]}
             rows.append(f"| overturning moment (N m/m) | {m0:.1f} | {np.nanmax(mw):.1f} | {np.nanmax(mw - m0):.1f} | {_f(m_n, '{:.1f}')} ({m_how}) |")
             series_panels.append((f"moment {fname} (N m/m)", t, mw, None))
         how_waves = (f"one per wave at {toe_name}, {lag:.2f} s later" if lag is not None
@@ -529,6 +536,7 @@ def design_answers(case, ds, report_dir, rho: float | None = None) -> tuple[list
             hb = max(level - float(bed_z(case, np.array([x5]))[0]), depth_toe)
             gl = goda_wall(1.8 * inc.Hm0, t13, depth_toe, max(rc, 0.0), depth_5h=hb, rho=rho, g=g)
             out["goda"] = {"force": gl.force, "moment": gl.moment, "hmax": 1.8 * inc.Hm0, "period": t13,
+                           "hb": hb,
                            "alpha2": gl.alpha2, "alpha_impulsive": gl.alpha_impulsive}
             lines += [f"Goda (2000), Hmax = 1.8 H1/3 = {1.8 * inc.Hm0:.4f} m (H1/3 taken as the incident "
                       f"Hm0), T1/3 = {t13:.3f} s, h = {depth_toe:.3f} m, hb = {hb:.3f} m (5 H1/3 "
