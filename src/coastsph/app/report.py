@@ -1,5 +1,6 @@
 """The design answers of a sea-state run, for its report (``coastsph report``, and ``coastsph
-validate`` for irregular and focused waves): what a coastal engineer reads off a flume test
+validate`` for irregular and focused waves; regular and solitary waves:
+:mod:`coastsph.app.wave_answers`): what a coastal engineer reads off a flume test
 and sets beside the design manuals.
 
 - **The record** (``[design]`` start and end): by default from the end of the wave maker's ramp

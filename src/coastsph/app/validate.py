@@ -165,8 +165,9 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
              unfinished: bool = False, title: str = "Validation", answers: dict | None = None):
     """Write ``report_dir/report.md`` and its figures; returns the table rows.  ``unfinished``:
     report a run that stopped early (a blow-up, a signal) as far as it got, saying so at the top.
-    For irregular and focused waves the report ends with the design answers
-    (:mod:`coastsph.app.report`), whose numbers are put into ``answers`` when given."""
+    The report ends with the design answers (:mod:`coastsph.app.report` for irregular and
+    focused waves, :mod:`coastsph.app.wave_answers` for regular and solitary ones), whose
+    numbers are put into ``answers`` when given."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

@@ -220,8 +220,8 @@ class ValidationConfig(StrictModel):
 
 
 class DesignConfig(StrictModel):
-    """The design answers of a sea-state report (``coastsph report``, and ``coastsph validate``
-    for irregular and focused waves): the record analysed, the gauges giving the incident sea at
+    """The design answers of a report (``coastsph report`` and ``coastsph validate``): the
+    record analysed, the gauges giving the incident sea at
     the structure, and the structure they are for (docs/design.md)."""
 
     start: float | None = _f(
