@@ -25,7 +25,7 @@ def run(*args, cmd=CMD):
 def test_warnings_and_cost_before_the_run_a_summary_after_it_and_a_report(tmp_path):
     out = tmp_path / "wall"
     r = run("run", str(CASE), "--dx", "0.03", "--end-time", "0.3", "--set", "water.settle_time=0",
-            "--set", "output.vtk={}", "--out", str(out), "--no-progress")
+            "--set", "output.vtk={every = 0.1}", "--out", str(out), "--no-progress")
     assert r.returncode == 0, r.stderr
     err = r.stdout.splitlines()     # the warnings and the estimate: stdout, before the run
     warn = [i for i, ln in enumerate(err) if ln.startswith("warning: ")]
@@ -43,6 +43,9 @@ def test_warnings_and_cost_before_the_run_a_summary_after_it_and_a_report(tmp_pa
     hydro = 0.5 * 1000 * 9.81 * 0.29 ** 2          # rho g d^2 / 2 at the represented level
     assert f["peak_above_still"] == f["peak"] - f["still"] and 0.8 < f["still"] / hydro < 1.1
     assert len(s["warnings"]) == 2 and abs(s["water_level_represented_m"] - 0.39) < 1e-9
+    # the largest fluid speed at the outputs, against c0 (Monaghan's limit)
+    assert 0 < s["max_fluid_speed_m_s"] < 1.0
+    assert abs(s["c0_over_max_fluid_speed"] - s["c0"] / s["max_fluid_speed_m_s"]) < 1e-9
     log = (out / "run.log").read_text()
     assert log.count("warning: ") == 2 and "estimate: " in log and "result: F_wall (force)" in log
     r = run("report", str(out))
@@ -51,6 +54,7 @@ def test_warnings_and_cost_before_the_run_a_summary_after_it_and_a_report(tmp_pa
     assert "Warnings before the run" in rep and "## Design answers" in rep
     assert "Source: a user's design check" in rep
     assert "The run's summary" in rep and "above the still-water load" in rep
+    assert "| largest fluid speed |" in rep and "Monaghan's limit: 10" in rep
 
 
 def test_a_sweep_without_dask_runs_its_members_one_after_another(tmp_path):

@@ -120,6 +120,35 @@ class WallWatch:
         self.first = st.get("fluid_inside_walls_first")
 
 
+class FlowWatch:
+    """The largest fluid speed |u| (m/s) seen at the particle outputs, and when: set against
+    the speed of sound c0 it says how far the weak compressibility is from Monaghan's limit
+    (c0 at least 10 times the largest speed keeps density changes near 1 %)."""
+
+    def __init__(self):
+        self.vmax = 0.0
+        self.when = 0.0
+
+    def __call__(self, sim) -> None:
+        p = sim.model.particles
+        fl = p.kind == FLUID
+        if fl.any():
+            v = float(np.sqrt(p.u[fl] ** 2 + p.w[fl] ** 2).max())
+            if v > self.vmax:
+                self.vmax, self.when = v, sim.model.time
+
+    def summary(self, c0: float) -> dict:
+        return {"max_fluid_speed_m_s": self.vmax, "max_fluid_speed_time_s": self.when,
+                "c0_over_max_fluid_speed": c0 / self.vmax if self.vmax > 0 else None}
+
+    def get_state(self) -> dict:
+        return {"vmax": self.vmax, "when": self.when}
+
+    def set_state(self, st: dict) -> None:
+        self.vmax = float(st.get("vmax", 0.0))
+        self.when = float(st.get("when", 0.0))
+
+
 def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: bool = True,
              built: Built | None = None, resume: bool = False, handle_signals: bool = False,
              report=None, notice=None) -> RunResult:
@@ -201,9 +230,13 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
         named["probes"] = (sched, recorder)
     watch = WallWatch(built.geometry)
     ws = schedule_of(oc.vtk) or schedule_of(oc.probes)      # at every particle output
+    flow = FlowWatch()
     if ws is not None:
         sim.add_callback(watch, ws, "walls")
         named["walls"] = (ws, watch)
+        fs = schedule_of(oc.vtk) or schedule_of(oc.probes)
+        sim.add_callback(flow, fs, "flow")
+        named["flow"] = (fs, flow)
     img = schedule_of(oc.images)
     if img is not None:
         sim.add_callback(grab, img, "snapshots")
@@ -227,6 +260,7 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
     def state_for_checkpoint():
         st = {"schedules": {k: v[0].get_state() for k, v in named.items()},
               "probes": recorder.get_state(), "walls": watch.get_state(),
+              "flow": flow.get_state(),
               "vtk_entries": vtk_writer.entries if vtk_writer is not None else [],
               "motions": {str(g): s for g, m in model.motions.items() if (s := m.get_state())},
               "case": json.loads(case.model_dump_json()), "coastsph_version": __version__}
@@ -246,6 +280,7 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
                 sc.set_state(extra["schedules"][k])
         recorder.set_state(extra["probes"])
         watch.set_state(extra.get("walls", {}))
+        flow.set_state(extra.get("flow", {}))
         if vtk_writer is not None:
             vtk_writer.entries = [tuple(e) for e in extra.get("vtk_entries", [])]
             vtk_writer.write_index()
@@ -308,7 +343,8 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
         results = _results(case, recorder, log if out is not None else None)
         if out is not None:
             wall = time.perf_counter() - t0
-            _write_logs(sim, out, wall, __version__, case, watch.summary(), results,
+            _write_logs(sim, out, wall, __version__, case,
+                        {**watch.summary(), **flow.summary(model.c0)}, results,
                         built.geometry.represented_level, warnings)
             for st, tt, k, xx, zz, rr in model.density_removals[n_dr0:]:
                 log.write(f"removed {k} fluid particle(s) for density at step {st}, t = {tt:.6g} s "

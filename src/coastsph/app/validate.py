@@ -213,6 +213,10 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
              f"| fluid removed | {s.get('removed_particles', 0)} particles, "
              f"{s.get('removed_for_density', 0)} of them for their density |",
              f"| fluid inside walls | {_inside_walls(s)} |"]
+    if s.get("max_fluid_speed_m_s"):
+        lines.append(f"| largest fluid speed | {s['max_fluid_speed_m_s']:.3g} m/s at t = "
+                     f"{s['max_fluid_speed_time_s']:.3g} s: c0 = {s['c0']:.3g} m/s is "
+                     f"{s['c0_over_max_fluid_speed']:.3g} times it (Monaghan's limit: 10) |")
     if case.physics.boundary == "mdbc" and "no_penetration_corrections" in s:
         n = s["no_penetration_corrections"]
         lines.append(f"| no-penetration corrections | {n} ({n / max(s['steps'], 1):.2f} a step) |")
