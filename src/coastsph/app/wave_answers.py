@@ -255,7 +255,6 @@ def wave_answers(case, ds, report_dir, level: float | None = None) -> tuple[list
         elif H_inc is not None and H_inc > 0:
             hm0 = math.sqrt(2.0) * H_inc
             pred = _q_prediction(hm0, T, rc, cot, depth_toe, g)
-            out.setdefault("overtopping", {})
             out["eurotop_orientation"] = {"Hm0": hm0, "q": pred.value, "low": pred.low,
                                           "high": pred.high, "valid": pred.valid}
             lines += [f"EurOtop (2018) does not apply to regular waves: its formulas are fitted "
