@@ -106,6 +106,32 @@ def compare(full_dir: Path, short_dir: Path) -> list[dict]:
     return rows, shift
 
 
+def figure(full_dir: Path, short_dir: Path, shift: float, path: Path) -> None:
+    """Each gauge of the short run over the full run's, on the full run's clock."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import xarray as xr
+    from coastsph.output.plotting import save_report_figure
+    with xr.open_dataset(full_dir / "probes.nc") as a, xr.open_dataset(short_dir / "probes.nc") as b:
+        a, b = a.load(), b.load()
+    panels = [("surface_gauge", "eta", str(n)) for n in a["surface_gauge"].values] + \
+        [("inundation_gauge", "depth", str(n)) for n in a.get("inundation_gauge", xr.DataArray([])).values]
+    fig, axes = plt.subplots(len(panels), 1, figsize=(8, 1.3 * len(panels) + 0.6), sharex=True,
+                             squeeze=False, dpi=90)
+    for ax, (dim, var, n) in zip(axes[:, 0], panels):
+        ax.plot(a.time, a[var].sel({dim: n}), lw=1.0, label="full flume, paddle")
+        ax.plot(b.time + shift, b[var].sel({dim: n}), lw=0.9, ls="--", label="short, exact wave at t = 0")
+        ax.set_ylabel(f"{n} {var} (m)", fontsize=7)
+        ax.tick_params(labelsize=7)
+    axes[0, 0].legend(fontsize=7)
+    axes[-1, 0].set_xlabel("t (s), the full run's clock")
+    axes[-1, 0].set_xlim(shift, float(a.time[-1]))
+    fig.tight_layout()
+    save_report_figure(fig, path)
+    plt.close(fig)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--full", type=Path, required=True, help="the full flume's finished run")
@@ -142,6 +168,7 @@ def main() -> None:
     for r in rows:
         print(f"| {r['gauge']} | {r['A_r']:.3f} | {r['P_d']:.3f} | {r['arrival_diff']:+.3f} | "
               f"{r['max_full']:.4f} / {r['max_short']:.4f} |")
+    figure(a.full, a.out / "run", shift, a.out / "short_vs_full.png")
     (a.out / "compare.json").write_text(json.dumps({"rows": rows, "shift": shift,
                                                     "full": {k: s_full[k] for k in ("particles", "steps", "time_s", "wall_s")},
                                                     "short": {k: s_short[k] for k in ("particles", "steps", "time_s", "wall_s")}}, indent=1))
