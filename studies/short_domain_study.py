@@ -98,7 +98,12 @@ def compare(full_dir: Path, short_dir: Path) -> list[dict]:
             yb = b[var].sel({dim: n}).values
             tt = tb + shift
             ag = agreement(tt, yb, ta, ya)          # the full run as the reference
+            # over the wave alone: 1 s either side of the full run's crest at the gauge
+            tc = crest_time(ta, ya)
+            near = (ta >= tc - 1.0) & (ta <= tc + 1.0)
+            aw = agreement(tt, yb, ta[near], ya[near])
             rows.append({"gauge": str(n), "A_r": ag.A_r, "P_d": ag.P_d,
+                         "A_r_wave": aw.A_r, "P_d_wave": aw.P_d,
                          "arrival_full": crest_time(ta, ya), "arrival_short": crest_time(tt, yb),
                          "max_full": float(np.nanmax(ya)), "max_short": float(np.nanmax(yb))})
     for r in rows:
@@ -163,10 +168,12 @@ def main() -> None:
     print(f"full: {s_full['particles']} particles, {s_full['time_s']:.2f} s, {s_full['steps']} steps, "
           f"wall {s_full['wall_s']:.0f} s; short: {s_short['particles']} particles, "
           f"{s_short['time_s']:.2f} s, {s_short['steps']} steps, wall {s_short['wall_s']:.0f} s")
-    print("| gauge | A_r | P_d | crest arrival, short - full (s) | max full / short (m) |")
-    print("|---|---|---|---|---|")
+    print("| gauge | A_r | P_d | A_r, P_d over the crest +- 1 s | crest arrival, short - full (s) "
+          "| max full / short (m) |")
+    print("|---|---|---|---|---|---|")
     for r in rows:
-        print(f"| {r['gauge']} | {r['A_r']:.3f} | {r['P_d']:.3f} | {r['arrival_diff']:+.3f} | "
+        print(f"| {r['gauge']} | {r['A_r']:.3f} | {r['P_d']:.3f} | {r['A_r_wave']:.3f}, "
+              f"{r['P_d_wave']:.3f} | {r['arrival_diff']:+.3f} | "
               f"{r['max_full']:.4f} / {r['max_short']:.4f} |")
     figure(a.full, a.out / "run", shift, a.out / "short_vs_full.png")
     (a.out / "compare.json").write_text(json.dumps({"rows": rows, "shift": shift,
