@@ -139,3 +139,9 @@ def test_the_summary_gives_heights_discharge_and_the_force_above_still_water(cas
     text = "\n".join(result_lines(r))
     assert "F_wall (force): peak horizontal force fx" in text and "above the still-water load" in text
     assert "crest (overtopping)" in text and "l/s per m" in text
+
+
+def test_the_crest_level_is_the_bed_at_the_toe_plus_the_crest_height(case):
+    from coastsph.app.report import crest_level
+    assert crest_level(case) == pytest.approx(0.1 + 0.38)          # the toe on the 1:20 beach
+    assert crest_level(load_case(CASE, ["design.crest=0.5"])) == 0.5

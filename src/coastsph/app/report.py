@@ -197,6 +197,19 @@ def _structure(case):
     return s
 
 
+def crest_level(case) -> float | None:
+    """The crest level z (m) the answers are for: ``design.crest``, else the design structure's
+    (a sea wall's crest_height above the bed at its toe, added to that bed); None without."""
+    if case.design.crest is not None:
+        return float(case.design.crest)
+    s = _structure(case)
+    top = getattr(s, "crest_height", None)
+    if top is None:
+        return None
+    from ..config.bed import bed_z
+    return float(bed_z(case, np.array([s.toe]))[0]) + float(top)
+
+
 def record_window(case, t) -> tuple[float, float, str]:
     """(start, end, how the start was chosen) of the record analysed (s)."""
     d = case.design
@@ -377,7 +390,7 @@ def design_answers(case, ds, report_dir, rho: float | None = None) -> tuple[list
     out["level_change"] = level_change
     lines += [""]
     # ---- the structure
-    crest = case.design.crest if case.design.crest is not None else getattr(s, "crest_height", None)
+    crest = crest_level(case)
     cot = case.design.slope if case.design.slope is not None else getattr(s, "seaward_slope", None)
     if s is None or crest is None or cot is None:
         lines += ["No structure with a crest and a seaward slope (set design.crest and "

@@ -230,8 +230,8 @@ def add_design_answers(ds, folders: list[Path], statuses: list[str], out: Path) 
                     pds = pds.load()
                 _, a = design_answers(c, pds, f)
                 ov, inc = a.get("overtopping", {}), a.get("incident", {})
-                crest = c.design.crest if c.design.crest is not None else \
-                    getattr(c.structures[0], "crest_height", None) if c.structures else None
+                from .report import crest_level
+                crest = crest_level(c)
                 if "eurotop" in ov and crest is not None:
                     r = {"q": ov["q"], "q_se": ov["q_se"], "q_eurotop": ov["eurotop"],
                          "q_eurotop_low": ov["eurotop_low"], "q_eurotop_high": ov["eurotop_high"],

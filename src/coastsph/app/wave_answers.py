@@ -36,7 +36,7 @@ import numpy as np
 
 from ..design.goda import goda_wall
 from ..probes.structures import series_noise
-from .report import _q_prediction, _structure
+from .report import _q_prediction, _structure, crest_level
 
 
 # --------------------------------------------------------------------------- the record
@@ -133,10 +133,7 @@ def wave_answers(case, ds, report_dir, level: float | None = None) -> tuple[list
     out.update({"record_start_s": t0, "record_end_s": t1, "waves": n})
     # ---- the structure, and the freeboard and depth the run had
     s = _structure(case)
-    crest = case.design.crest if case.design.crest is not None else getattr(s, "crest_height", None)
-    if crest is not None and case.design.crest is None and s is not None:
-        from ..config.bed import bed_z
-        crest = float(bed_z(case, np.array([s.toe]))[0]) + crest
+    crest = crest_level(case)
     cot = case.design.slope if case.design.slope is not None else getattr(s, "seaward_slope", None)
     vertical = cot == 0.0
     toe_x = (s.toe if s.type != "polygon" else min(p[0] for p in s.points)) if s is not None else None

@@ -237,7 +237,7 @@ class DesignConfig(StrictModel):
         "toe on its seaward side)")
     structure: str | None = _f(None, "-", "the structure the answers are for (default: the first)")
     crest: float | None = _f(None, "m", "crest level z of that structure (default: a seawall's "
-                             "crest_height)")
+                             "bed at its toe plus its crest_height)")
     slope: float | None = _f(None, "-", "cot(alpha) of its seaward face, 0 for a vertical wall "
                              "(default: a seawall's seaward_slope)", ge=0)
     storm_waves: int = _f(250, "-", "N of the 1/N maximum of the wave-by-wave forces and "
