@@ -197,6 +197,12 @@ def _structure(case):
     return s
 
 
+def depth_at(case, x: float, level: float) -> float:
+    """Water depth (m) at ``x`` (m) under the still-water ``level`` (m)."""
+    from ..config.bed import bed_z
+    return level - float(bed_z(case, np.array([x]))[0])
+
+
 def crest_level(case) -> float | None:
     """The crest level z (m) the answers are for: ``design.crest``, else the design structure's
     (a sea wall's crest_height above the bed at its toe, added to that bed); None without."""
@@ -283,7 +289,6 @@ def design_answers(case, ds, report_dir, rho: float | None = None) -> tuple[list
     """Markdown lines of the design answers for the probes' dataset ``ds`` of a run of
     ``case``, with their figures written into ``report_dir``; and the numbers as a dict (for
     sweeps and tests)."""
-    from ..config.bed import bed_z
     from ..waves import sea_state
     from ..waves import spectra as wspec
     rho = case.physics.rho0 if rho is None else rho
@@ -347,13 +352,13 @@ def design_answers(case, ds, report_dir, rho: float | None = None) -> tuple[list
     depth_toe = None
     toe_name = _toe_gauge(case, names, xs) if names else None
     if s is not None and s.type != "polygon":
-        depth_toe = level - float(bed_z(case, np.array([s.toe]))[0])
+        depth_toe = depth_at(case, s.toe, level)
     inc = None
     if focused:
         inc = Incident(wm.hm0, wm.tp, _target_tm10(wm), math.nan, math.nan,
                        "the target sea: a focused group has no sea state of its own")
     elif names:
-        d_sep = level - float(bed_z(case, np.array([xs[names.index(case.design.separation[0])]]))[0]) \
+        d_sep = depth_at(case, xs[names.index(case.design.separation[0])], level) \
             if case.design.separation else None
         inc = _incident(case, t, eta_all[w], names, xs, d_sep) if d_sep else None
     if inc is None and toe_name in states:
@@ -547,7 +552,7 @@ def design_answers(case, ds, report_dir, rho: float | None = None) -> tuple[list
             t13 = _t_third(t, eta_all[w, names.index(toe_name)]) if toe_name in names else inc.Tp
             # hb, Goda's depth 5 H1/3 seaward of the wall (H1/3 taken as the incident Hm0)
             x5 = max(s.toe - 5.0 * inc.Hm0, 0.0)
-            hb = max(level - float(bed_z(case, np.array([x5]))[0]), depth_toe)
+            hb = max(depth_at(case, x5, level), depth_toe)
             gl = goda_wall(1.8 * inc.Hm0, t13, depth_toe, max(rc, 0.0), depth_5h=hb, rho=rho, g=g)
             out["goda"] = {"force": gl.force, "moment": gl.moment, "hmax": 1.8 * inc.Hm0, "period": t13,
                            "hb": hb,

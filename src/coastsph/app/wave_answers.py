@@ -36,7 +36,7 @@ import numpy as np
 
 from ..design.goda import goda_wall
 from ..probes.structures import series_noise
-from .report import _q_prediction, _structure, crest_level
+from .report import _q_prediction, _structure, crest_level, depth_at
 
 
 # --------------------------------------------------------------------------- the record
@@ -63,11 +63,6 @@ def regular_record(case, t) -> tuple[float, int, str]:
 
 
 # --------------------------------------------------------------------------- helpers
-
-def _depth_at(case, x: float, level: float) -> float:
-    from ..config.bed import bed_z
-    return level - float(bed_z(case, np.array([x]))[0])
-
 
 def _shoal(H: float, T: float, d_from: float, d_to: float, g: float) -> float:
     """Linear shoaling of a height H from depth d_from to d_to (H^2 cg constant)."""
@@ -137,7 +132,7 @@ def wave_answers(case, ds, report_dir, level: float | None = None) -> tuple[list
     cot = case.design.slope if case.design.slope is not None else getattr(s, "seaward_slope", None)
     vertical = cot == 0.0
     toe_x = (s.toe if s.type != "polygon" else min(p[0] for p in s.points)) if s is not None else None
-    depth_toe = _depth_at(case, toe_x, level) if toe_x is not None else None
+    depth_toe = depth_at(case, toe_x, level) if toe_x is not None else None
     rc = crest - level if crest is not None else None
     if rc is not None:
         nominal = crest - case.water.level
@@ -183,7 +178,7 @@ def wave_answers(case, ds, report_dir, level: float | None = None) -> tuple[list
         if len(sep) >= 2 and all(n_ in names for n_ in sep):
             from ..waves import separate
             idx = [names.index(n_) for n_ in sep]
-            d_sep = _depth_at(case, xs[idx[0]], level)
+            d_sep = depth_at(case, xs[idx[0]], level)
             sp = separate(t, eta[:, idx].T, [xs[i] for i in idx], d_sep, fmin=0.5 / T, fmax=1.5 / T)
             H_inc = _shoal(sp.H_incident, T, d_sep, depth_toe, g)
             how = (f"separated from the reflected wave at {', '.join(sep)} (H = "
@@ -191,7 +186,7 @@ def wave_answers(case, ds, report_dir, level: float | None = None) -> tuple[list
                    f"shoaled linearly to the toe")
             out["incident"] = {"H_separated": sp.H_incident, "Kr": sp.Kr, "H_toe": H_inc}
         else:
-            d_p = _depth_at(case, wm.x or 0.0, level)
+            d_p = depth_at(case, wm.x or 0.0, level)
             H_inc = _shoal(wm.height, T, d_p, depth_toe, g)
             how = ("the wave maker's H shoaled linearly from the paddle to the toe: there are no "
                    "design.separation gauges, and a gauge in front of a wall reads the incident "
@@ -265,12 +260,13 @@ def wave_answers(case, ds, report_dir, level: float | None = None) -> tuple[list
                          if pred.outside_validity else "") + ".", ""]
     # ---- forces
     if "fx" in ds:
+        from ..probes.base import Record
         from .results import still_end
+        t_still = still_end(case)
+        still = Record(t0, t1, t_still, dx * dx).still(t_all)    # the samples before it
         out["force"] = {}
         for jj, fname in enumerate(ds["force_probe"].values):
             f_all = ds["fx"].values[:, jj].astype(float)
-            still = t_all <= still_end(case) + 1e-9
-            still[0] = True
             f0 = float(np.nanmean(f_all[still]))
             f = f_all[w]
             k = int(np.nanargmax(f))
@@ -282,7 +278,7 @@ def wave_answers(case, ds, report_dir, level: float | None = None) -> tuple[list
                    "waves": int(pk.size), "noise": noise}
             out["force"][str(fname)] = row
             lines += [f"Load on {fname} (horizontal, positive landward): still water "
-                      f"{f0:.1f} N/m (the mean before {still_end(case):.2f} s, when the first "
+                      f"{f0:.1f} N/m (the mean before {t_still:.2f} s, when the first "
                       f"wave can reach the structure); peak {f[k]:.1f} N/m at {t[k]:.2f} s, "
                       f"{f[k] - f0:.1f} N/m above the still-water load"
                       + ("" if solitary else f"; per wave above it: mean {row['per_wave_mean']:.1f}, "
@@ -313,7 +309,7 @@ def wave_answers(case, ds, report_dir, level: float | None = None) -> tuple[list
             lines += ["Goda (2000) needs the crest at or above the still-water level.", ""]
         elif H_inc is not None and first is not None:
             x5 = toe_x - 5.0 * H_inc
-            hb = _depth_at(case, max(x5, 0.0), level)
+            hb = depth_at(case, max(x5, 0.0), level)
             gl = goda_wall(H_inc, T, depth_toe, rc, depth_5h=max(hb, depth_toe), rho=rho, g=g)
             why = []
             if H_inc / depth_toe > 0.6:
