@@ -201,6 +201,9 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
             mo = model.motions.get(int(gid))
             if mo is not None:
                 mo.set_state(st)
+        for ob in model.open_boundaries:
+            if ob.name in extra.get("open_boundaries", {}):
+                ob.set_state(extra["open_boundaries"][ob.name])
     dt = case.time.dt if case.time.dt_mode == "fixed" else None
     sim = Simulation(model, stop_time=case.end_time, dt=dt, progress=progress,
                      keep_previous=out is not None)
@@ -263,6 +266,7 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
               "flow": flow.get_state(),
               "vtk_entries": vtk_writer.entries if vtk_writer is not None else [],
               "motions": {str(g): s for g, m in model.motions.items() if (s := m.get_state())},
+              "open_boundaries": {ob.name: ob.get_state() for ob in model.open_boundaries},
               "case": json.loads(case.model_dump_json()), "coastsph_version": __version__}
         return st
 
@@ -352,6 +356,10 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
             from .results import result_lines
             for line in result_lines(results):
                 log.write(f"result: {line}\n")
+            for ob in model.open_boundaries:
+                log.write(f"open end {ob.name!r}: {ob.volume_in:.6g} m^3/m came in, "
+                          f"{ob.volume_out:.6g} m^3/m went out; {ob.created} buffer particles "
+                          f"made, {ob.removed} removed\n")
             log.write(f"t = {model.time:.6g} s, {model.iteration} steps, wall {wall:.1f} s, "
                       f"removed particles {model.removed} ({model.removed_density} for density), "
                       f"stop: {sim.stop_reason or 'error'}\n")
@@ -397,6 +405,9 @@ def _write_logs(sim: Simulation, out: Path, wall: float, version: str, case: Cas
         "removed_particles": m.removed,
         "removed_for_density": m.removed_density,
         "no_penetration_corrections": m.no_penetration_corrections,
+        # open ends: the volumes (m^3 per m) that crossed each face, the buffer particles made
+        # and removed, the last measured surface elevation there (m)
+        "open_boundaries": {ob.name: ob.get_state() for ob in m.open_boundaries},
         **walls,
         "density_removals": [list(r) for r in m.density_removals],   # (step, t, count, x, z, rho)
         "stop_reason": sim.stop_reason,

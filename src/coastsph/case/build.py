@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 
 from ..sph.eos import tait_b
-from .geometry import FlumeGeometry, build_particles, check_particles
+from .geometry import FlumeGeometry, build_particles, check_particles, has_paddle
 from ..sph.model import Domain, Model
 from .schema import Case
 from ..sph.settings import sound_speed
@@ -39,20 +39,31 @@ def build(case: Case, check: bool = True, settle: bool = True) -> Built:
     c0 = sound_speed(ph, depth)
     B = tait_b(c0, ph.rho0, ph.gamma)
     p = build_particles(geo, ph.rho0, ph.gravity, B, ph.gamma, fluid=(F, surf))
+    open_ends = []
+    if case.inlet is not None or case.outlet is not None:
+        from .open_boundaries import make as make_open_ends
+        open_ends = make_open_ends(case, geo.represented_level, B, ph.h_factor * dx)
+        for ob in open_ends:
+            p = p.concat(ob.initial_particles())
     if check:
         check_particles(p, geo)
     L, H = case.flume.length, case.flume.height
     margin = (ph.boundary_layers + 2) * dx
     zb = float(geo.ground_z.min())
-    # the box particles must stay in: walls plus a quarter of their height for splashes
-    dom = Domain(-margin, L + margin, zb - margin, H + 0.25 * (H - zb) + margin)
+    from .open_boundaries import reach_outside
+    out_l, out_r = reach_outside(case)
+    # the box particles must stay in: walls (and open ends' buffers) plus a quarter of their
+    # height for splashes
+    dom = Domain(-margin - 2 * out_l, L + margin + 2 * out_r, zb - margin,
+                 H + 0.25 * (H - zb) + margin)
     motions = {}
-    if case.wavemaker is not None:
+    if has_paddle(case):
         from .geometry import PADDLE_GROUP
         from ..wavemakers import make_wavemaker, paddle_site
         site = paddle_site(case, level=geo.represented_level)
         motions[PADDLE_GROUP] = make_wavemaker(case.wavemaker, site)
     model = Model(p, ph, dx, depth, dom, motions=motions, time_params=case.time)
+    model.open_boundaries = open_ends
     if case.damping:
         from ..sph.damping import Damping
         model.dampers = [Damping(z.x0, z.x1, z.rate) for z in case.damping]

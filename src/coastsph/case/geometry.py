@@ -32,10 +32,27 @@ from ..config.bed import bed_polyline, bed_z, structure_polygon
 from ..config.errors import ConfigError
 from ..sph.particles import FIXED, FLUID, MOVING, Particles
 from ..wavemakers import paddle_x, validate_wavemaker
+from .open_boundaries import ends as open_ends
 
 FLUME_GROUP = 1          # boundary group of the flume walls and bed
 FIRST_STRUCTURE_GROUP = 2  # structures are numbered from here in case order
 PADDLE_GROUP = 1000       # the wave maker's moving particles
+
+
+def has_paddle(case) -> bool:
+    """Whether a paddle is built: a ``[wavemaker]`` without an ``[inlet]`` (with one, the
+    wave maker's waves come in through the open end instead)."""
+    return case.wavemaker is not None and case.inlet is None
+
+
+def open_left(case) -> bool:
+    """No wall at x = 0: ``flume.left_wall = false``, a paddle, or an inlet."""
+    return not case.flume.left_wall or case.wavemaker is not None or case.inlet is not None
+
+
+def open_right(case) -> bool:
+    """No wall at x = flume.length: ``flume.right_wall = false`` or an outlet."""
+    return not case.flume.right_wall or case.outlet is not None
 
 
 def _along(a0: float, a1: float, dx: float, faces: bool = False) -> np.ndarray:
@@ -147,7 +164,9 @@ def validate_case_geometry(case) -> None:
     for i, dz in enumerate(case.damping):
         if dz.x0 < 0 or dz.x1 > L + 1e-9:
             raise ValueError(f"damping.{i} = [{dz.x0}, {dz.x1}] m is outside the flume [0, {L}] m")
-    if case.wavemaker is not None:
+    from .open_boundaries import check as check_open_ends
+    check_open_ends(case)
+    if has_paddle(case):
         validate_wavemaker(case)
         if case.physics.boundary == "mdbc" and case.wavemaker.type == "flap":
             raise ValueError("physics.boundary = 'mdbc': a flap wave maker rotates, and mDBC "
@@ -247,7 +266,7 @@ class FlumeGeometry:
         wet = container.difference(unary_union(list(structures.values()))) if structures else container
         groups = {"flume": FLUME_GROUP}
         groups.update({s.name: FIRST_STRUCTURE_GROUP + i for i, s in enumerate(case.structures)})
-        if case.wavemaker is not None:
+        if has_paddle(case):
             groups["paddle"] = PADDLE_GROUP
         geo = cls(case, container, structures, wet, groups)
         geo._ground()
@@ -295,7 +314,12 @@ class FlumeGeometry:
         H = self.case.flume.height
         big = 10.0 * (self.case.flume.length + H)
         wet = self.particle_wet if particles else self.wet
-        return wet.boundary.intersection(box(-big, -big, big, H - 1e-9 * max(H, 1.0)))
+        L = self.case.flume.length
+        tiny = 1e-9 * max(L, 1.0)
+        # an open end's face is no wall
+        x0 = tiny if self.case.inlet is not None else -big
+        x1 = L - tiny if self.case.outlet is not None else big
+        return wet.boundary.intersection(box(x0, -big, x1, H - 1e-9 * max(H, 1.0)))
 
     def _lattice(self, extra_rows: int = 0):
         """The fluid lattice: cell centres every spacing from x = 0 and from the lowest ground,
@@ -355,8 +379,8 @@ class FlumeGeometry:
         c = self.case
         zlow = float(self.ground_z.min()) - (c.physics.boundary_layers + 2) * c.spacing
         thick = (c.physics.boundary_layers + 2) * c.spacing    # the end walls, where there are
-        x0 = -thick if c.flume.left_wall else 0.0
-        x1 = c.flume.length + (thick if c.flume.right_wall else 0.0)
+        x0 = 0.0 if open_left(c) else -thick
+        x1 = c.flume.length + (0.0 if open_right(c) else thick)
         solid = box(x0, zlow, x1, c.flume.height).difference(self.particle_wet)
         shapely.prepare(solid)
         return solid
@@ -413,15 +437,28 @@ class FlumeGeometry:
         P = np.concatenate(pts) if pts else np.zeros((0, 2))
         eps = 1e-9 * max(L, H)
         keep = P[:, 1] <= H + eps
-        if not case.flume.left_wall or case.wavemaker is not None:
+        from .open_boundaries import reach_outside
+        out_l, out_r = reach_outside(case)
+        if open_left(case):
             # no left wall; but the bed goes on under a paddle standing at x = 0 (a solitary
             # wave's), or water finds the hole under the paddle's heel (issue 35)
-            under = (P[:, 1] < float(bed_z(case, 0.0)) - 0.25 * dx) if case.wavemaker is not None \
+            under = (P[:, 1] < float(bed_z(case, 0.0)) - 0.25 * dx) if has_paddle(case) \
                 else np.zeros(len(P), bool)
             keep &= (P[:, 0] >= -eps) | under
-        if not case.flume.right_wall:
+        if open_right(case):
             keep &= P[:, 0] <= L + eps
         P = P[keep]
+        # the bed goes on, flat, under an open end's buffer (and the kernel's reach beyond it)
+        extra = []
+        for x_face, reach, sign in ((0.0, out_l, -1), (L, out_r, 1)):
+            if reach > 0:
+                zb = float(bed_z(case, x_face))
+                far = x_face + sign * (reach + (layers + 2) * dx)
+                strip = wall_segment_horizontal(zb, -1, min(x_face, far), max(x_face, far), dx,
+                                                layers)
+                extra.append(np.column_stack([strip.x, strip.z]))
+        if extra:
+            P = np.concatenate([P, *extra])
         # nothing inside the water (thin solids offset from both sides)
         near = self.particle_wet.buffer(0.5 * dx * (1 - 1e-6))
         P = P[~shapely.contains_xy(near, P[:, 0], P[:, 1])]
@@ -444,7 +481,7 @@ class FlumeGeometry:
         xs, zs, X, Z = self._lattice()
         inner = self.particle_wet.buffer(-0.5 * dx * (1 - 1e-6), join_style="mitre")
         ok = shapely.contains_xy(inner, X.ravel(), Z.ravel()).reshape(X.shape)
-        xp = paddle_x(case) if case.wavemaker is not None else None
+        xp = paddle_x(case) if has_paddle(case) else None
         if xp is not None:
             ok &= X > xp
         surface = np.full(X.shape, -np.inf)
@@ -517,7 +554,7 @@ def build_particles(geo: FlumeGeometry, rho0: float, g: float, B: float, gamma: 
     fluid = Particles.new(F[:, 0], F[:, 1], FLUID, group=0)
     walls = Particles.new(P[:, 0], P[:, 1], FIXED, group=0)
     walls.group[:] = grp
-    if case.wavemaker is not None:
+    if has_paddle(case):
         xp = paddle_x(case)
         paddle = wall_segment_vertical(xp, -1, float(bed_z(case, xp)), case.flume.height, dx,
                                        case.physics.boundary_layers, kind=MOVING, group=PADDLE_GROUP)
@@ -553,6 +590,11 @@ def wall_ghosts(walls: Particles, geo: FlumeGeometry) -> None:
         xp = paddle_x(case)
         off[paddle, 0] = 2.0 * (xp - walls.x[paddle])
         off[paddle, 1] = 0.0
+    # the bed under an open end's buffer: mirrored across the bed's flat continuation
+    for name, _, x_face, inward in open_ends(case):
+        out = inward * (walls.x - x_face) < 0
+        off[out, 0] = 0.0
+        off[out, 1] = 2.0 * (float(bed_z(case, x_face)) - walls.z[out])
     walls.gx[:] = off[:, 0]
     walls.gz[:] = off[:, 1]
 
@@ -590,9 +632,9 @@ def check_particles(p: Particles, geo: FlumeGeometry) -> dict:
         inner = geo.wet.buffer(-1.5 * dx)
         close = ~shapely.contains_xy(inner, p.x[fl], p.z[fl])
         close &= p.z[fl] < case.flume.height - 1.5 * dx
-        if not case.flume.left_wall or case.wavemaker is not None:
-            close &= p.x[fl] > (paddle_x(case) if case.wavemaker is not None else 0.0) + 1.5 * dx
-        if not case.flume.right_wall:
+        if open_left(case):
+            close &= p.x[fl] > (paddle_x(case) if has_paddle(case) else 0.0) + 1.5 * dx
+        if open_right(case):
             close &= p.x[fl] < case.flume.length - 1.5 * dx
         nb = tb.query_ball_point(pts[fl][close], 2 * h, return_length=True)
         gaps = np.nonzero(np.asarray(nb) == 0)[0]

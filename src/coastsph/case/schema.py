@@ -18,6 +18,7 @@ from pydantic import BaseModel, Field, field_validator, model_validator
 
 from ..config.fields import DefaultTag, Point, StrictModel, param
 from .initial_wave import InitialWaveConfig
+from .open_boundaries import InletConfig, OutletConfig
 from ..probes import PROBE_CONFIG_UNION, probe_types_text
 # the probes' config models, re-exported under the names they had when they were defined here
 from ..probes.gauges import FrontConfig as FrontProbe  # noqa: F401
@@ -262,6 +263,12 @@ class Case(StrictModel):
         None, "-", "[wavemaker]: a paddle at the seaward end (omitted: none)")
     initial_wave: InitialWaveConfig | None = _f(
         None, "-", "[initial_wave]: a wave already in the flume at t = 0 (omitted: none)")
+    inlet: InletConfig | None = _f(
+        None, "-", "[inlet]: an open end at x = 0 where the [wavemaker]'s waves come in from "
+        "theory, in place of the paddle and the left wall (omitted: none)")
+    outlet: OutletConfig | None = _f(
+        None, "-", "[outlet]: an open end at x = flume.length where waves leave, in place of the "
+        "right wall (omitted: none)")
     damping: list[DampingZone] = _f([], "-", "damping zones [[damping]] (numerical beaches)")
     physics: PhysicsParams = Field(default_factory=PhysicsParams)
     time: TimeParams = Field(default_factory=TimeParams)

@@ -100,7 +100,8 @@ class Simulation:
         s = m.summary()
         lines = [
             f"Simulation (t = {m.time:.6g} s, iteration {m.iteration})",
-            f"├── model: {s['fluid']} fluid, {s['fixed']} fixed, {s['moving']} moving particles;"
+            f"├── model: {s['fluid']} fluid, {s['fixed']} fixed, {s['moving']} moving"
+            + (f", {s['buffer']} open-end buffer" if s.get("buffer") else "") + " particles;"
             f" h = {s['h']:.4g} m, c0 = {s['c0']:.4g} m/s",
             f"├── dt: {'adaptive, cfl = %g' % m.time_params.cfl if self.dt is None else '%g s' % self.dt}",
             f"├── stop: t = {self.stop_time} s, iteration = {self.stop_iteration},"

@@ -75,7 +75,7 @@ from numba import njit, prange
 
 from .kernels import solve_first_order, wendland_fac, wendland_w
 from .neighbours import stencil
-from .particles import FLUID
+from .particles import BUFFER, FLUID
 
 DET_MIN = 1e-3     # below this |det| the first-order system is not used (Shepard instead)
 SHEPARD_MIN = 0.1  # below this kernel sum sum V W at the ghost there is no fluid: rho0
@@ -165,8 +165,8 @@ def mdbc_update(pa, gx, gz, cells, h, rho0, slip, inside, out, wall_continuity=F
         ow[b] = w[b]
         vu[b] = u[b]
         vw[b] = w[b]
-        if kind[b] == FLUID:
-            continue
+        if kind[b] == FLUID or kind[b] == BUFFER:
+            continue   # (a buffer particle is no wall: its values are imposed)
         xg = x[b] + gx[b]
         zg = z[b] + gz[b]
         a00 = a01 = a02 = a10 = a11 = a12 = a20 = a21 = a22 = 0.0
@@ -183,7 +183,7 @@ def mdbc_update(pa, gx, gz, cells, h, rho0, slip, inside, out, wall_continuity=F
                 if d2 >= r2max:
                     continue
                 rr = math.sqrt(d2)
-                if kind[j] != FLUID:
+                if kind[j] != FLUID and kind[j] != BUFFER:
                     # the wall's share of the support (its volume at rest: the wall densities
                     # are being written)
                     sb += mass[j] / rho0 * wendland_w(rr, h, alpha)
@@ -297,8 +297,8 @@ def carried_update(pa, group, gx, gz, cells, h, load, slip, inside, out, wall_co
         ow[b] = w[b]
         vu[b] = u[b]
         vw[b] = w[b]
-        if kind[b] == FLUID:
-            continue
+        if kind[b] == FLUID or kind[b] == BUFFER:
+            continue   # (a buffer particle is no wall: its values are imposed)
         xb = x[b]
         zb = z[b]
         # the field the pressure is carried along: gravity less the wall's acceleration
@@ -316,7 +316,7 @@ def carried_update(pa, group, gx, gz, cells, h, load, slip, inside, out, wall_co
         for cx in range(cx0, cx1):
             col = cx * ncz
             for j in range(cell_start[col + cz0], cell_start[col + cz1]):
-                if kind[j] != FLUID:
+                if kind[j] != FLUID and kind[j] != BUFFER:
                     continue
                 dx = xb - x[j]
                 dz = zb - z[j]

@@ -39,7 +39,8 @@ from .interaction import (CellList, Options, ParticleArrays, PressureArrays, Rat
                           build_interaction, physics_params, timestep_limits)
 from .neighbours import CELLS_PER_RADIUS, Grid, sort_by_cell
 from .settings import PhysicsParams, TimeParams, sound_speed
-from .particles import FIXED, FLUID, MOVING, Particles
+from .openbc import EXCHANGE_EVERY
+from .particles import BUFFER, FIXED, FLUID, MOVING, Particles
 from .xsph_density import add_transport_continuity
 
 SKIN = 0.1  # extra cell width, in units of h: one cell sort serves until a particle drifts SKIN h/2
@@ -244,6 +245,7 @@ class Model:
         self.density_removals: list = []  # (step, time, count, x, z, rho) per removal of fluid
                                           # for its density (RhopOut)
         self._motion_times: dict = {}
+        self.open_boundaries: list = []  # open ends (coastsph.sph.openbc), their buffers in the state
         self.apply_motions(self.particles, self.time)
 
     # ------------------------------------------------------------------ helpers
@@ -480,6 +482,8 @@ class Model:
         one (``time.scheme = "verlet"``).  The particles are re-sorted by cell only when one has
         drifted more than SKIN h / 2 since the last sort (every few steps in a moving flow,
         seldom in still water)."""
+        if self.open_boundaries and self.iteration % EXCHANGE_EVERY == 0:
+            self.exchange_open_boundaries()
         if self.time_params.scheme == "verlet":
             self._step_verlet(dt)
         else:
@@ -501,6 +505,8 @@ class Model:
         t0 = self.time
         F = self.compute_forces(p)
         _advance(State.of(p), p.kind, _rates(F), 0.5 * dt, ph.rho0, State.of(half))
+        for ob in self.open_boundaries:
+            ob.impose(p, p, half, 0.5 * dt, self.time + 0.5 * dt)
         self.apply_motions(half, self.time + 0.5 * dt)
         if self._stale(half):
             # a particle moved too far for the cell lists: re-sort on state*
@@ -508,6 +514,8 @@ class Model:
         F = self.compute_forces(half)
         s = State.of(p)
         _advance(s, p.kind, _rates(F), dt, ph.rho0, s)
+        for ob in self.open_boundaries:
+            ob.impose(p, half, p, dt, self.time + dt)
         self._finish_step(t0, dt, F, half.rho, None)
 
     def _step_verlet(self, dt: float) -> None:
@@ -527,6 +535,8 @@ class Model:
         euler = (self._verlet_euler or self.filter_applications != filters
                  or self.iteration % self.time_params.verlet_steps == 0)
         _verlet(State.of(p), State.of(prev), p.kind, _rates(F), dt, euler, ph.rho0)
+        for ob in self.open_boundaries:
+            ob.impose(p, p, p, dt, self.time + dt)
         self._verlet_euler = False
         self._finish_step(t0, dt, F, p.rho, prev)
 
@@ -548,6 +558,8 @@ class Model:
         self.apply_motions(p, self.time)
         if ph.boundary == "mdbc" and ph.no_penetration:
             self.apply_no_penetration(prev)
+        for ob in self.open_boundaries:
+            ob.measure(p)
         dtf, dtcv = timestep_limits(F.ax, F.az, F.visc_max, rho_dt, p.kind, self.h, self.c0,
                                     ph.rho0, ph.gamma)
         nut_max = float(F.nut.max()) if ph.sps and self.n else 0.0
@@ -570,6 +582,39 @@ class Model:
         if not math.isfinite(min(dtf, dtcv)):
             dtcv = self.h / self.c0
         return min(tp.cfl * min(dtf, dtcv), 0.125 * dtv)
+
+    def exchange_open_boundaries(self) -> None:
+        """Move mass across the open faces (:meth:`coastsph.sph.openbc.OpenBoundary.exchange`)
+        and sort the cells; the per-particle arrays follow the new count."""
+        p = self.particles
+        keep = np.ones(len(p), bool)
+        new = [b for ob in self.open_boundaries
+               if (b := ob.exchange(p, keep, self.time)) is not None]
+        if new or not keep.all():
+            self._resize(keep, new)
+        self._sort(self.half)
+
+    def _resize(self, keep: np.ndarray, new: list) -> None:
+        """Keep the particles where ``keep`` is true and append the ``new`` ones (a list of
+        :class:`Particles`), in that order; the lagged SPS stress and the Verlet state of the
+        step before follow (zero and the particles' own values for the new ones)."""
+        idx = np.nonzero(keep)[0]
+        p = self.particles
+        k = sum(len(b) for b in new)
+        F = self.F
+        tau = [np.concatenate([a[idx], np.zeros(k)]) for a in (F.txx, F.txz, F.tzz, F.nut)]
+        half = self.half
+        prev = [np.concatenate([getattr(half, f)[idx], *(getattr(b, f) for b in new)])
+                for f in ("u", "w", "rho")]
+        euler = self._verlet_euler
+        grown = Particles(**{f: np.concatenate([v[idx], *(getattr(b, f) for b in new)])
+                             for f, v in p.arrays().items()})
+        for f, v in grown.arrays().items():
+            setattr(p, f, v)       # the same object: whatever holds the state keeps it
+        self.allocate_work_arrays()
+        self.F.txx, self.F.txz, self.F.tzz, self.F.nut = tau
+        self.half.u, self.half.w, self.half.rho = prev
+        self._verlet_euler = euler
 
     def remove_particles(self, mask: np.ndarray) -> int:
         """Remove the particles where ``mask`` is true (fluid that left the domain); returns the
@@ -603,5 +648,6 @@ class Model:
         p = self.particles
         return {
             "fluid": p.count(FLUID), "fixed": p.count(FIXED), "moving": p.count(MOVING),
+            "buffer": p.count(BUFFER),
             "h": self.h, "c0": self.c0, "B": self.B,
         }

@@ -9,7 +9,9 @@ import numpy as np
 FLUID = 0
 FIXED = 1
 MOVING = 2
-KIND_NAMES = {FLUID: "fluid", FIXED: "fixed boundary", MOVING: "moving boundary"}
+BUFFER = 3   # an open boundary's buffer particle (coastsph.sph.openbc): moved and set by theory
+KIND_NAMES = {FLUID: "fluid", FIXED: "fixed boundary", MOVING: "moving boundary",
+              BUFFER: "open-boundary buffer"}
 
 
 @dataclass

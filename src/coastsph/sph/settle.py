@@ -7,7 +7,8 @@ hydrostatic state at t = 0 is not in equilibrium (accelerations of several g at 
 1:2 sea-wall face at dx = 0.02 m) and the water would slosh for seconds.  Settling runs the model
 with gravity and every force, multiplying fluid velocities by exp(-dt/tau) after each step
 (a viscous relaxation, as particle-packing steps in other SPH codes), then sets velocities to zero
-and the clock back to 0.  Moving boundaries stay at their t = 0 positions.
+and the clock back to 0.  Moving boundaries stay at their t = 0 positions, and an open end's
+buffer particles stand still like walls.
 """
 
 from __future__ import annotations
@@ -25,6 +26,8 @@ def settle(model, duration: float, tau: float = 0.05) -> dict:
     if duration <= 0:
         return {"steps": 0, "vmax": 0.0}
     motions, model.motions = model.motions, {}
+    # open ends' buffers stand still too (they take their imposed state from the first step)
+    opened, model.open_boundaries = model.open_boundaries, []
     t = 0.0
     steps = 0
     try:
@@ -40,6 +43,7 @@ def settle(model, duration: float, tau: float = 0.05) -> dict:
             p.w[fl] *= f
     finally:
         model.motions = motions
+        model.open_boundaries = opened
     p = model.particles
     fl = p.kind == FLUID
     vmax = float(np.hypot(p.u[fl], p.w[fl]).max()) if fl.any() else 0.0

@@ -1,0 +1,110 @@
+"""The incident wave's surface and velocities at an open boundary, from theory (pure NumPy).
+
+A sum of linear (Airy) components, each of amplitude a_i (m), angular frequency w_i (rad/s),
+wavenumber k_i (1/m, the linear dispersion relation) and phase p_i (rad), travelling in +x:
+
+    eta = r(t) sum a_i cos th_i,                    th_i = w_i t' + p_i - k_i (x - x0)
+    u   = r(t) sum a_i w_i cosh k_i (z + d) / sinh k_i d  cos th_i
+    w   = -r(t) sum a_i w_i sinh k_i (z + d) / sinh k_i d  sin th_i
+
+(Dean & Dalrymple 1991, ch. 4), z measured from the still-water level, t' = t - start, r the
+wave maker's ramp; so at x = x0 the surface is the paddle's target elevation
+sum a_i cos(w_i t' + p_i).  Above the still-water level the velocities are those at it (constant
+extension; the buffer's top row is at most a wave amplitude above it).  A regular wave of
+``order = 2`` adds the second-order Stokes terms (Dean & Dalrymple, Eq. 11.27-11.29, H = 2 a):
+
+    eta2 = (pi H^2 / 8 L) cosh kd (2 + cosh 2kd) / sinh^3 kd  cos 2 th
+    u2   = (3/16) H^2 w k cosh 2k(z + d) / sinh^4 kd  cos 2 th
+    w2   = -(3/16) H^2 w k sinh 2k(z + d) / sinh^4 kd  sin 2 th
+
+each with r^2.  The bound second-order waves of a component sea are not imposed (a sea of
+``order = 2`` is refused at an inlet, :func:`coastsph.case.open_boundaries.incident_from_maker`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .theory import wavenumber
+
+
+@dataclass
+class IncidentWave:
+    """Linear components (and a regular wave's Stokes second order) at depth ``depth`` (m);
+    ``ramp`` (s) the smooth start's length, ``start`` (s) when it begins; ``x0`` (m) where the
+    phases are referred to; ``stokes2`` the regular wave's H for its second-order terms (0:
+    first order only)."""
+
+    amps: np.ndarray
+    omegas: np.ndarray
+    phases: np.ndarray
+    depth: float
+    ramp: float = 0.0
+    start: float = 0.0
+    x0: float = 0.0
+    stokes2: float = 0.0
+    g: float = 9.81
+
+    def __post_init__(self):
+        self.amps = np.ascontiguousarray(self.amps, float)
+        self.omegas = np.ascontiguousarray(self.omegas, float)
+        self.phases = np.ascontiguousarray(self.phases, float)
+        self.ks = np.atleast_1d(np.asarray(wavenumber(self.omegas, self.depth, self.g), float))
+        self._sinh = np.sinh(self.ks * self.depth)
+
+    @property
+    def peak(self) -> tuple[float, float]:
+        """(w, k) of the largest component (rad/s, 1/m)."""
+        i = int(np.argmax(self.amps))
+        return float(self.omegas[i]), float(self.ks[i])
+
+    def _ramp(self, tt: float) -> float:
+        if tt <= 0:
+            return 0.0
+        if self.ramp <= 0 or tt >= self.ramp:
+            return 1.0
+        return 0.5 * (1.0 - math.cos(math.pi * tt / self.ramp))
+
+    def elevation(self, t: float, x: float | None = None) -> float:
+        """eta (m) at time ``t`` (s) and ``x`` (m; default x0)."""
+        tt = t - self.start
+        r = self._ramp(tt)
+        if r == 0.0:
+            return 0.0
+        dx = 0.0 if x is None else x - self.x0
+        th = self.omegas * tt + self.phases - self.ks * dx
+        eta = r * float(np.dot(self.amps, np.cos(th)))
+        if self.stokes2:
+            k, d, H = float(self.ks[0]), self.depth, self.stokes2
+            L = 2.0 * math.pi / k
+            a2 = math.pi * H * H / (8.0 * L) * math.cosh(k * d) * (2.0 + math.cosh(2 * k * d)) \
+                / math.sinh(k * d) ** 3
+            eta += r * r * a2 * math.cos(2.0 * float(th[0]))
+        return eta
+
+    def velocity(self, t: float, x: np.ndarray, zr: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(u, w) (m/s) at time ``t`` (s), positions ``x`` (m) and heights ``zr`` (m) above the
+        still-water level (clipped at 0 above it, and at -depth below)."""
+        x = np.asarray(x, float)
+        u = np.zeros(x.shape)
+        w = np.zeros(x.shape)
+        tt = t - self.start
+        r = self._ramp(tt)
+        if r == 0.0 or x.size == 0:
+            return u, w
+        zz = np.clip(np.asarray(zr, float), -self.depth, 0.0) + self.depth   # z + d >= 0
+        for a, om, k, ph, sh in zip(self.amps, self.omegas, self.ks, self.phases, self._sinh):
+            th = om * tt + ph - k * (x - self.x0)
+            f = r * a * om / sh
+            u += f * np.cosh(k * zz) * np.cos(th)
+            w -= f * np.sinh(k * zz) * np.sin(th)
+        if self.stokes2:
+            k, om, H = float(self.ks[0]), float(self.omegas[0]), self.stokes2
+            th = 2.0 * (om * tt + float(self.phases[0]) - k * (x - self.x0))
+            f = r * r * 3.0 / 16.0 * H * H * om * k / math.sinh(k * self.depth) ** 4
+            u += f * np.cosh(2 * k * zz) * np.cos(th)
+            w -= f * np.sinh(2 * k * zz) * np.sin(th)
+        return u, w
