@@ -50,11 +50,13 @@ def test_the_wave_comes_in_and_mass_crosses_both_faces(straight):
     assert ob["inlet"]["created"] > 0
     import pandas as pd
     d = pd.read_csv(straight / "probes.csv")
-    late = d[d.time_s > 2.0]
     H = 0.04
-    for g in ("G1", "G2"):
+    # after the ramp (1 s) and the group's travel (0.95 m/s): the wave one spacing high has its
+    # height at G1 (0.6 m in) and most of it at G2 (1.6 m in)
+    for g, t0, lo in (("G1", 2.0, 0.7), ("G2", 2.8, 0.4)):
+        late = d[d.time_s > t0]
         rng = late[f"{g}.eta_m"].max() - late[f"{g}.eta_m"].min()
-        assert 0.6 * H < rng < 1.4 * H, (g, rng)
+        assert lo * H < rng < 1.3 * H, (g, rng)
     # the fluid's volume stays that of the still water, to a few particles per metre
     fluid0 = 60 * 8
     assert abs(s["fluid"] - fluid0) < 0.05 * fluid0, s["fluid"]
@@ -81,7 +83,7 @@ def test_open_ends_resume_bit_for_bit(straight, tmp_path):
     r = subprocess.run(CMD + ["run", str(CASE), "--end-time", "1.13", "--out", str(out),
                               "--no-progress"], capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, r.stderr
-    r = subprocess.run(CMD + ["run", "--resume", str(out), "--set", "end_time=3.0",
+    r = subprocess.run(CMD + ["run", "--resume", str(out), "--set", "end_time=3.5",
                               "--no-progress"], capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, r.stderr
     a, b = _final(straight), _final(out)

@@ -2,6 +2,7 @@
 (coastsph.app.estimate), on the user's vertical wall of examples/."""
 
 import json
+import math
 from pathlib import Path
 
 import pytest
@@ -80,3 +81,16 @@ def test_the_estimate_counts_steps_from_the_acoustic_step_and_learns_the_machine
     assert json.loads((tmp_path / "throughput.json").read_text())["mdbc/h2/2"] == [1e6, 2e6, 3e6]
     f = est.estimate(build(load_case(CASE, ['time.dt_mode="fixed"', "time.dt=1e-4"]), settle=False), 2)
     assert f.steps == 140000 and f.dt == 1e-4
+
+
+def test_the_sound_speed_the_flow_allows():
+    # Monaghan's two limits: 10 times the largest speed, and 10 sqrt(g h0)
+    from coastsph.app.runner import FlowWatch
+    w = FlowWatch()
+    w.vmax = 0.5
+    s = w.summary(16 * math.sqrt(9.81 * 0.3), 0.3)
+    assert s["sound_speed_factor_allowed"] == 10.0
+    w.vmax = 3.0
+    s = w.summary(16 * math.sqrt(9.81 * 0.3), 0.3)
+    assert s["sound_speed_factor_allowed"] == pytest.approx(30.0 / math.sqrt(9.81 * 0.3))
+    assert "sound_speed_factor_allowed" not in w.summary(20.0)

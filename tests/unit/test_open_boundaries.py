@@ -44,6 +44,9 @@ def test_stokes_second_order_surface_matches_the_theory():
     for t in (0.2, 0.7, 1.1):
         assert wave.elevation(t) == pytest.approx(float(stokes2_elevation(0.0, t, H, T, d)),
                                                   abs=1e-12)
+        x = np.array([0.0, 0.3, 1.1])
+        assert np.allclose(wave.elevations(t, x),
+                           [float(stokes2_elevation(v, t, H, T, d)) for v in x], atol=1e-12)
 
 
 def test_ramp_starts_the_wave_from_rest():
@@ -115,12 +118,12 @@ def test_exchange_of_a_full_buffer_at_rest_changes_nothing():
 def test_the_buffer_follows_the_measured_surface():
     ob = _face()
     p = _state(ob, fluid_x=[0.005])
-    ob.eta_m = -0.02          # the surface fell by two spacings: the top two rows go
+    ob.e_m = -0.02            # the surface fell by two spacings: the top two rows go
     keep = np.ones(len(p), bool)
     assert ob.exchange(p, keep, 0.0) is None
     gone = ~keep
     assert gone.sum() == 8 and np.all(p.z[gone] > 0.07)
-    ob.eta_m = 0.01           # it rose by one: a row is made
+    ob.e_m = 0.01             # it rose by one: a row is made
     keep = np.ones(len(p), bool)
     p2 = _state(ob, fluid_x=[0.005])
     new = ob.exchange(p2, keep, 0.0)
@@ -131,8 +134,20 @@ def test_measured_surface_of_water_at_rest_is_zero():
     ob = _face()
     xs, zs = np.meshgrid((np.arange(12) + 0.5) * 0.01, (np.arange(10) + 0.5) * 0.01)
     p = Particles.new(xs.ravel(), zs.ravel(), FLUID, mass=1000.0 * 0.01 ** 2)
-    ob.measure(p)
-    assert abs(ob.eta_m) < 1e-3 * 0.01 * 10
+    ob.measure(p, 0.0)
+    assert abs(ob.eta_m) < 1e-3 * 0.01 * 10 and ob.de_dt == 0.0
+    ob.measure(p, 0.001)
+    assert abs(ob.de_dt) < 1e-9
+
+
+def test_the_leaving_wave_is_taken_where_it_is():
+    # a wave leaving through the face reaches the buffer later than the window's centre
+    ob = _face(absorb=True)
+    ob.e_m, ob.de_dt = 0.01, 0.05
+    c = math.sqrt(9.81 * 0.1)
+    s = np.array([0.04, 0.0, -0.02])
+    assert np.allclose(ob.leaving(ob.x_face + s), 0.01 - (0.04 - s) / c * 0.05)
+    assert not _face(absorb=False).leaving(np.array([0.0])).any()
 
 
 def test_a_case_with_an_inlet_and_an_outlet_builds_without_paddle_or_end_walls():

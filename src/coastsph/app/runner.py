@@ -137,9 +137,17 @@ class FlowWatch:
             if v > self.vmax:
                 self.vmax, self.when = v, sim.model.time
 
-    def summary(self, c0: float) -> dict:
-        return {"max_fluid_speed_m_s": self.vmax, "max_fluid_speed_time_s": self.when,
-                "c0_over_max_fluid_speed": c0 / self.vmax if self.vmax > 0 else None}
+    def summary(self, c0: float, depth: float | None = None, g: float = 9.81) -> dict:
+        """The largest speed and when; c0 over it; with the ``depth`` h0 (m) that set c0, the
+        smallest ``physics.sound_speed_factor`` k (c0 = k sqrt(g h0)) this run's flow allows
+        by Monaghan's two limits, c0 >= 10 |u|max and c0 >= 10 sqrt(g h0) (the hydrostatic
+        pressure's density change under 1 %): the step is k_used / k_allowed times shorter
+        than it need be."""
+        out = {"max_fluid_speed_m_s": self.vmax, "max_fluid_speed_time_s": self.when,
+               "c0_over_max_fluid_speed": c0 / self.vmax if self.vmax > 0 else None}
+        if depth:
+            out["sound_speed_factor_allowed"] = max(10.0, 10.0 * self.vmax / math.sqrt(g * depth))
+        return out
 
     def get_state(self) -> dict:
         return {"vmax": self.vmax, "when": self.when}
@@ -348,7 +356,8 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
         if out is not None:
             wall = time.perf_counter() - t0
             _write_logs(sim, out, wall, __version__, case,
-                        {**watch.summary(), **flow.summary(model.c0)}, results,
+                        {**watch.summary(),
+                         **flow.summary(model.c0, built.depth, case.physics.gravity)}, results,
                         built.geometry.represented_level, warnings)
             for st, tt, k, xx, zz, rr in model.density_removals[n_dr0:]:
                 log.write(f"removed {k} fluid particle(s) for density at step {st}, t = {tt:.6g} s "
@@ -356,6 +365,12 @@ def run_case(case: Case, out: Path | None = None, progress: bool = False, vtk: b
             from .results import result_lines
             for line in result_lines(results):
                 log.write(f"result: {line}\n")
+            fs = flow.summary(model.c0, built.depth, case.physics.gravity)
+            if fs["max_fluid_speed_m_s"] > 0:
+                log.write(f"sound speed: the largest fluid speed {fs['max_fluid_speed_m_s']:.3g} m/s "
+                          f"allows physics.sound_speed_factor down to "
+                          f"{fs['sound_speed_factor_allowed']:.3g} (Monaghan: c0 >= 10 |u|max and "
+                          f">= 10 sqrt(g h0)); this run used {case.physics.sound_speed_factor:g}\n")
             for ob in model.open_boundaries:
                 log.write(f"open end {ob.name!r}: {ob.volume_in:.6g} m^3/m came in, "
                           f"{ob.volume_out:.6g} m^3/m went out; {ob.created} buffer particles "

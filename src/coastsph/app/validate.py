@@ -216,7 +216,11 @@ def validate(case, run_dir: Path, report_dir: Path, run_if_needed: bool = True, 
     if s.get("max_fluid_speed_m_s"):
         lines.append(f"| largest fluid speed | {s['max_fluid_speed_m_s']:.3g} m/s at t = "
                      f"{s['max_fluid_speed_time_s']:.3g} s: c0 = {s['c0']:.3g} m/s is "
-                     f"{s['c0_over_max_fluid_speed']:.3g} times it (Monaghan's limit: 10) |")
+                     f"{s['c0_over_max_fluid_speed']:.3g} times it (Monaghan's limit: 10)"
+                     + (f"; the flow allows physics.sound_speed_factor down to "
+                        f"{s['sound_speed_factor_allowed']:.3g} (used: "
+                        f"{case.physics.sound_speed_factor:g})"
+                        if s.get("sound_speed_factor_allowed") else "") + " |")
     if case.physics.boundary == "mdbc" and "no_penetration_corrections" in s:
         n = s["no_penetration_corrections"]
         lines.append(f"| no-penetration corrections | {n} ({n / max(s['steps'], 1):.2f} a step) |")

@@ -559,7 +559,7 @@ class Model:
         if ph.boundary == "mdbc" and ph.no_penetration:
             self.apply_no_penetration(prev)
         for ob in self.open_boundaries:
-            ob.measure(p)
+            ob.measure(p, self.time)
         dtf, dtcv = timestep_limits(F.ax, F.az, F.visc_max, rho_dt, p.kind, self.h, self.c0,
                                     ph.rho0, ph.gamma)
         nut_max = float(F.nut.max()) if ph.sps and self.n else 0.0

@@ -8,16 +8,24 @@ are neighbours of the fluid like wall particles: the fluid sees their pressure a
 velocity (continuity, viscosity), they take no force themselves.  After every stage of a step
 each buffer particle is moved with its own velocity and given:
 
-- the velocity u = u_I(x, z, t) - inward e(t) f(z), w = w_I(x, z, t): the incident wave's
-  (:mod:`coastsph.waves.incident`; zero at an outlet without one) plus a correction that lets
-  the waves coming from the domain out.  e = eta_m - eta_I is the measured surface elevation at
-  the face less the incident wave's, and f(z) the linear velocity profile of a wave of
-  elevation 1 at the peak frequency, w cosh k(z + d) / sinh kd (or the shallow-water
-  sqrt(g/d) without a frequency): the reflected wave's own velocity, so that it passes the face
-  as if the flume went on (the absorbing condition of Schaffer & Klopman 2000 applied at an
-  open face, as Verbrugghe et al. 2019 do in DualSPHysics, there with the shallow-water form);
-- the density of the hydrostatic pressure under the measured surface,
-  rho0 (1 + rho0 g (level + eta_m - z) / B)^(1/gamma) (Tait inverted).
+- the velocity u = u_I(x, z, t) - inward e(s, t) f(z), w = w_I(x, z, t): the incident
+  wave's (:mod:`coastsph.waves.incident`; zero at an outlet without one) plus a correction that
+  lets the waves coming from the domain out.  e is the elevation of the waves leaving through
+  the face where the particle is, and f(z) the linear velocity profile of a wave of elevation 1
+  at the peak frequency, w cosh k(z + d) / sinh kd (or the shallow-water sqrt(g/d) without a
+  frequency): the leaving wave's own velocity, so that it passes the face as if the flume went
+  on (the absorbing condition of Schaffer & Klopman 2000 applied at an open face, as
+  Verbrugghe et al. 2019 do in DualSPHysics, there with the shallow-water form);
+- the density of the hydrostatic pressure under the surface there, level + eta_I + e,
+  rho0 (1 + rho0 g (level + eta_I + e - z) / B)^(1/gamma) (Tait inverted).
+
+e comes from the measured surface: e_m = eta_m - <eta_I>, the measured elevation less the
+incident wave's averaged over the same window, is the leaving waves' elevation at the window's
+centre s_c; a leaving wave reaches the point at s (< s_c) (s_c - s)/c later, so
+e(s, t) = e_m(t) - (s_c - s) / c de_m/dt with c the peak wave's celerity (sqrt(g d) without
+one).  Taking the incident elevation at the face instead of over the window, or e_m itself at
+the buffer, puts the correction k s_c out of phase (0.28 rad for kd = 1 at 0.02 m spacing) and
+sends back about a tenth of the wave.
 
 Mass crosses the face at the exchanges (:meth:`OpenBoundary.exchange`), every
 ``EXCHANGE_EVERY`` steps, each followed by a cell sort: a buffer particle that crossed into the
@@ -31,7 +39,7 @@ thread count, and a resumed run makes the same exchanges at the same steps.
 The surface eta_m is measured after each step as the volume of the fluid within 4h of the
 face, weighted by sin^2(pi s / 4h) of the distance s from the face, over the weight's
 integral, less the still depth: smooth in time as particles move (a column's top particle
-would jump by a spacing).
+would jump by a spacing), so that its rate of change is smooth too.
 
 Buffer particles stand for water outside the flume: they are not counted as fluid by probes,
 outputs or the mass balance; what crosses the face is counted in ``volume_in`` and
@@ -77,7 +85,10 @@ class OpenBoundary:
     absorb: bool = True
     omega_k: tuple | None = None
     reach: float = 0.0          # m, the measuring window: 4h (set by the model)
-    eta_m: float = 0.0
+    eta_m: float = 0.0          # m, the measured elevation (window mean)
+    e_m: float = 0.0            # m, of it the waves leaving (the incident's window mean less)
+    de_dt: float = 0.0          # m/s, its rate of change
+    t_m: float = -1.0           # s, when it was measured (< 0: not yet)
     volume_in: float = 0.0
     volume_out: float = 0.0
     created: int = 0
@@ -128,6 +139,26 @@ class OpenBoundary:
         om, k = self.omega_k
         return om * np.cosh(k * zz) / math.sinh(k * self.depth)
 
+    @property
+    def celerity(self) -> float:
+        """c (m/s) of the leaving waves: the peak wave's, or sqrt(g d)."""
+        if self.omega_k is None:
+            return math.sqrt(self.g * self.depth)
+        return self.omega_k[0] / self.omega_k[1]
+
+    def leaving(self, x) -> np.ndarray:
+        """e (m): the elevation of the waves leaving through the face, at positions ``x``."""
+        if not self.absorb:
+            return np.zeros(np.shape(x))
+        s = self.s_of(x)
+        return self.e_m - (0.5 * self.reach - s) / self.celerity * self.de_dt
+
+    def surface(self, t: float, x) -> np.ndarray:
+        """The water surface z (m) at positions ``x`` in the buffer at time ``t``."""
+        x = np.asarray(x, float)
+        inc = self.wave.elevations(t, x) if self.wave is not None else 0.0
+        return self.level + inc + self.leaving(x)
+
     def velocity(self, t: float, x: np.ndarray, z: np.ndarray):
         """(u, w) (m/s) imposed at positions ``x, z`` at time ``t``."""
         zr = z - self.level
@@ -136,8 +167,7 @@ class OpenBoundary:
         else:
             u, w = np.zeros(x.shape), np.zeros(x.shape)
         if self.absorb:
-            e = self.eta_m - (self.wave.elevation(t, self.x_face) if self.wave is not None else 0.0)
-            u = u - self.inward * e * self.profile(zr)
+            u = u - self.inward * self.leaving(x) * self.profile(zr)
         return u, w
 
     def impose(self, s0, vel, s, dt: float, t: float) -> None:
@@ -155,11 +185,25 @@ class OpenBoundary:
         s.z[idx] = z
         s.u[idx] = u
         s.w[idx] = w
-        s.rho[idx] = self._density(z, self.level + self.eta_m)
+        s.rho[idx] = self._density(z, self.surface(t, x))
 
     # -------------------------------------------------------------- measuring
-    def measure(self, p) -> None:
-        """eta_m from the fluid within ``reach`` (4h) of the face (see the module)."""
+    #: points of the window's quadrature (the incident wave's window mean)
+    QUADRATURE = 16
+
+    def window_incident(self, t: float) -> float:
+        """The incident elevation (m) averaged over the measuring window with its weight."""
+        if self.wave is None:
+            return 0.0
+        n = self.QUADRATURE
+        s = (np.arange(n) + 0.5) / n * self.reach
+        wgt = np.sin(math.pi * s / self.reach) ** 2
+        eta = self.wave.elevations(t, self.x_face + self.inward * s)
+        return float(np.dot(wgt, eta) / wgt.sum())
+
+    def measure(self, p, t: float) -> None:
+        """eta_m, e_m and its rate from the fluid within ``reach`` (4h) of the face at time
+        ``t`` (s) (see the module)."""
         reach = self.reach
         s = self.s_of(p.x)
         sel = np.nonzero((p.kind == FLUID) & (s > 0.0) & (s < reach))[0]
@@ -168,6 +212,11 @@ class OpenBoundary:
         wgt = np.sin(math.pi * s[sel] / reach) ** 2
         vol = float(np.dot(p.mass[sel] / p.rho[sel], wgt))
         self.eta_m = vol / (0.5 * reach) - self.depth
+        e = self.eta_m - self.window_incident(t)
+        if 0.0 <= self.t_m < t:
+            self.de_dt = (e - self.e_m) / (t - self.t_m)
+        self.e_m = e
+        self.t_m = t
 
     # -------------------------------------------------------------- the exchange
     def exchange(self, p, keep: np.ndarray, time: float) -> Particles | None:
@@ -189,7 +238,7 @@ class OpenBoundary:
             p.kind[out] = BUFFER
             p.gx[out] = 0.0
             p.gz[out] = 0.0
-        surface = self.level + self.eta_m
+        surface = float(self.surface(time, self.x_face))
         mine = np.nonzero((p.kind == BUFFER) & near & keep)[0]
         gone = (s[mine] < -self.width) | (p.z[mine] > surface + 0.25 * dx)
         if gone.any():
@@ -224,11 +273,15 @@ class OpenBoundary:
 
     # -------------------------------------------------------------- checkpoints
     def get_state(self) -> dict:
-        return {"eta_m": self.eta_m, "volume_in": self.volume_in, "volume_out": self.volume_out,
+        return {"eta_m": self.eta_m, "e_m": self.e_m, "de_dt": self.de_dt, "t_m": self.t_m,
+                "volume_in": self.volume_in, "volume_out": self.volume_out,
                 "created": self.created, "removed": self.removed}
 
     def set_state(self, st: dict) -> None:
         self.eta_m = float(st["eta_m"])
+        self.e_m = float(st.get("e_m", 0.0))
+        self.de_dt = float(st.get("de_dt", 0.0))
+        self.t_m = float(st.get("t_m", -1.0))
         self.volume_in = float(st["volume_in"])
         self.volume_out = float(st["volume_out"])
         self.created = int(st["created"])

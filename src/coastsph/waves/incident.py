@@ -85,6 +85,23 @@ class IncidentWave:
             eta += r * r * a2 * math.cos(2.0 * float(th[0]))
         return eta
 
+    def elevations(self, t: float, x: np.ndarray) -> np.ndarray:
+        """eta (m) at time ``t`` (s) at the positions ``x`` (m), vectorised."""
+        x = np.asarray(x, float)
+        tt = t - self.start
+        r = self._ramp(tt)
+        if r == 0.0 or x.size == 0:
+            return np.zeros(x.shape)
+        th = (self.omegas * tt + self.phases)[:, None] - np.outer(self.ks, x.ravel() - self.x0)
+        eta = r * (self.amps @ np.cos(th))
+        if self.stokes2:
+            k, d, H = float(self.ks[0]), self.depth, self.stokes2
+            L = 2.0 * math.pi / k
+            a2 = math.pi * H * H / (8.0 * L) * math.cosh(k * d) * (2.0 + math.cosh(2 * k * d)) \
+                / math.sinh(k * d) ** 3
+            eta = eta + r * r * a2 * np.cos(2.0 * th[0])
+        return eta.reshape(x.shape)
+
     def velocity(self, t: float, x: np.ndarray, zr: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(u, w) (m/s) at time ``t`` (s), positions ``x`` (m) and heights ``zr`` (m) above the
         still-water level (clipped at 0 above it, and at -depth below)."""
