@@ -179,6 +179,7 @@ def main():
     ap.add_argument("--no-absorb", action="store_true")
     ap.add_argument("--sea", action="store_true", help="a JONSWAP sea Hm0 = --height, Tp = --period "
                     "(30 components, seed 5) instead of regular waves")
+    ap.add_argument("--set", action="append", default=[], help="a case key for coastsph run --set")
     ap.add_argument("--out", type=Path, required=True)
     ap.add_argument("--compare-only", action="store_true")
     a = ap.parse_args()
@@ -200,8 +201,9 @@ def main():
     if not a.compare_only:
         import subprocess
         import sys
+        sets = [x for kv in a.set for x in ("--set", kv)]
         subprocess.run([sys.executable, "-m", "coastsph", "run", str(a.out / "case.toml"), "--out",
-                        str(a.out), "--no-progress"], check=True)
+                        str(a.out), "--no-progress", *sets], check=True)
     if a.sea:
         res = compare_sea(a.out, a.height, a.period, a.depth, repeat)
         res["spacing_m"] = a.spacing
