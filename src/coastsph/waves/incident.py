@@ -70,20 +70,7 @@ class IncidentWave:
 
     def elevation(self, t: float, x: float | None = None) -> float:
         """eta (m) at time ``t`` (s) and ``x`` (m; default x0)."""
-        tt = t - self.start
-        r = self._ramp(tt)
-        if r == 0.0:
-            return 0.0
-        dx = 0.0 if x is None else x - self.x0
-        th = self.omegas * tt + self.phases - self.ks * dx
-        eta = r * float(np.dot(self.amps, np.cos(th)))
-        if self.stokes2:
-            k, d, H = float(self.ks[0]), self.depth, self.stokes2
-            L = 2.0 * math.pi / k
-            a2 = math.pi * H * H / (8.0 * L) * math.cosh(k * d) * (2.0 + math.cosh(2 * k * d)) \
-                / math.sinh(k * d) ** 3
-            eta += r * r * a2 * math.cos(2.0 * float(th[0]))
-        return eta
+        return float(self.elevations(t, np.array([self.x0 if x is None else x]))[0])
 
     def elevations(self, t: float, x: np.ndarray) -> np.ndarray:
         """eta (m) at time ``t`` (s) at the positions ``x`` (m), vectorised."""
