@@ -140,3 +140,62 @@ def test_rows_under_the_surface_are_not_lifted():
     region = mid & (zs > 14 * DX - 2 * H - 0.5 * DX)
     assert np.abs(sx[region]).max() > 0
     assert np.abs(sz[region]).max() < 1e-3 * np.abs(sx[region]).max() + 1e-15
+
+
+def _reference(x, z, u, w, kind, coef_dt, surface, rho, mass):
+    """Lind et al.'s shift with the free-surface region, written out over all pairs (numpy)."""
+    from coastsph.sph.kernels import wendland_fac, wendland_w
+    from coastsph.sph.shifting import TENSILE_N, TENSILE_R
+    alpha = 7.0 / (4.0 * np.pi * H * H)
+    dx = x[:, None] - x[None, :]
+    dz = z[:, None] - z[None, :]
+    r = np.hypot(dx, dz)
+    inr = (r < 2 * H) & ~np.eye(x.size, dtype=bool)
+    fac = np.where(inr, [[wendland_fac(v, H, alpha) for v in row] for row in r], 0.0)
+    wr = np.where(inr, [[wendland_w(v, H, alpha) for v in row] for row in r], 0.0)
+    wr /= wendland_w(DX, H, alpha)
+    vb = (mass / rho)[None, :]
+    t = 1.0 + TENSILE_R * wr ** TENSILE_N
+    gcx = np.sum(vb * t * fac * dx, axis=1)
+    gcz = np.sum(vb * t * fac * dz, axis=1)
+    div = -np.sum(vb * fac * r * r, axis=1)
+    fl = kind == FLUID
+    surf = fl & (div < surface)
+    near = surf | np.any(inr & surf[None, :], axis=1)
+    d = coef_dt * H * np.hypot(u, w)
+    ox, oz = -d * gcx, -d * gcz
+    g = np.hypot(gcx, gcz)
+    nx, nz = -gcx / np.where(g > 0, g, 1), -gcz / np.where(g > 0, g, 1)
+    on = np.where(near, ox * nx + oz * nz, 0.0)
+    ox, oz = ox - on * nx, oz - on * nz
+    m = np.hypot(ox, oz)
+    s = np.where(m > MAX_SHIFT * DX, MAX_SHIFT * DX / np.where(m > 0, m, 1), 1.0)
+    keep = fl & (div >= 0.5 * surface)
+    return np.where(keep, ox * s, 0.0), np.where(keep, oz * s, 0.0), np.where(fl, div, 0.0)
+
+
+def test_pair_sweep_equals_the_sum_over_all_pairs():
+    # a disordered block on a wall with a free surface, a splash and a moving patch: the
+    # column sweep (each pair once, reactions to both) gives every pair sum of the formula
+    x, z = _lattice(24, 14)
+    rng = np.random.default_rng(11)
+    kind = np.where(z < 2 * DX, FIXED, FLUID).astype(np.int8)
+    x = x + np.where(kind == FLUID, rng.uniform(-0.3, 0.3, x.size) * DX, 0.0)
+    z = z + np.where(kind == FLUID, rng.uniform(-0.3, 0.3, x.size) * DX, 0.0)
+    x = np.append(x, 12 * DX)                       # a drop above the surface
+    z = np.append(z, 17 * DX)
+    kind = np.append(kind, FLUID).astype(np.int8)
+    u = np.where(kind == FLUID, 1.0 + rng.uniform(0, 1, x.size), 0.0)
+    w = np.where(kind == FLUID, rng.uniform(-0.5, 0.5, x.size), 0.0)
+    xs, zs, sx, sz, div, ks = _shift(x, z, u, w, kind=kind)
+    order = [int(np.argmin((xs - a) ** 2 + (zs - b) ** 2)) for a, b in zip(x, z)]
+    us, ws = u[np.argsort(order)], w[np.argsort(order)]
+    n = xs.size
+    rx, rz, rdiv = _reference(xs, zs, us, ws, ks, 2e-3, 1.5, np.full(n, 1000.0),
+                              np.full(n, 1000.0 * DX * DX))
+    scale = np.abs(rx).max() + np.abs(rz).max()
+    assert scale > 0 and (np.abs(rdiv) > 0).sum() > n // 2
+    assert np.allclose(div, rdiv, rtol=0, atol=1e-12)
+    assert np.allclose(sx, rx, rtol=0, atol=1e-10 * scale)
+    assert np.allclose(sz, rz, rtol=0, atol=1e-10 * scale)
+    assert sx[np.argmax(zs)] == 0 and sz[np.argmax(zs)] == 0   # the drop

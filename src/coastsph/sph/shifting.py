@@ -40,6 +40,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit, prange
 
+from .interaction import N_BLOCKS, column_blocks, gather_candidates
 from .kernels import wendland_fac, wendland_w
 from .neighbours import stencil
 from .particles import FLUID
@@ -58,19 +59,100 @@ class ShiftArrays(NamedTuple):
     div: np.ndarray
 
 
+@njit(cache=True, fastmath=True)
+def _concentration_column(c, x, z, rho, mass, kind, cells, h, alpha, iwdp, gcx, gcz, dv, buf):
+    """Pass 1 over the pairs whose lower-indexed member is stored in column ``c`` (inside the
+    column, b > a, and with column c + 1), gathered as the force pass gathers them
+    (:func:`coastsph.sph.interaction.gather_candidates`): each pair adds its share of the
+    concentration gradient (with the tensile weight) and of the position divergence to each of
+    its fluid members.  ``buf``: candidate scratch of at least ``cells.capacity``.  Not
+    parallel, so the group is read in place."""
+    start = cells.start
+    ncz = cells.ncz
+    ncx = cells.ncx
+    zs = cells.zs
+    near = cells.near
+    reach = cells.cell
+    r2max = 4.0 * h * h
+    col = c * ncz
+    a0 = start[col]
+    a1 = start[col + ncz]
+    has_next = c + 1 < ncx
+    n1 = start[col + 2 * ncz] if has_next else a1
+    lo_ptr = a1
+    for a in range(a0, a1):
+        if near[a] == 0:
+            continue
+        k, lo_ptr = gather_candidates(a, a1, n1, has_next, lo_ptr, x, z, zs, reach, r2max, buf)
+        if k == 0:
+            continue
+        xa = x[a]
+        za = z[a]
+        fa = kind[a] == FLUID
+        va = mass[a] / rho[a]
+        sx = 0.0
+        sz = 0.0
+        sd = 0.0
+        for kk in range(k):
+            b = buf[kk]
+            fb = kind[b] == FLUID
+            if not (fa or fb):
+                continue
+            dx = xa - x[b]
+            dz = za - z[b]
+            r2 = dx * dx + dz * dz
+            rr = math.sqrt(r2)
+            fac = wendland_fac(rr, h, alpha)       # grad_a W_ab = fac r_ab = -grad_b W_ab
+            wr = wendland_w(rr, h, alpha) * iwdp
+            wr2 = wr * wr
+            tf = (1.0 + TENSILE_R * wr2 * wr2) * fac
+            dd = fac * r2
+            if fa:
+                vb = mass[b] / rho[b]
+                sx += vb * tf * dx
+                sz += vb * tf * dz
+                sd -= vb * dd
+            if fb:
+                gcx[b] -= va * tf * dx
+                gcz[b] -= va * tf * dz
+                dv[b] -= va * dd
+        if fa:
+            gcx[a] += sx
+            gcz[a] += sz
+            dv[a] += sd
+
+
+@njit(parallel=True, cache=True)
+def _surface_cells(start, kind, div, surface, flag):
+    """flag[c] = 1 where cell c holds a fluid particle at the free surface (div r below
+    ``surface``), else 0."""
+    for c in prange(flag.shape[0]):
+        f = 0
+        for b in range(start[c], start[c + 1]):
+            if kind[b] == FLUID and div[b] < surface:
+                f = 1
+                break
+        flag[c] = f
+
+
 @njit(parallel=True, cache=True, fastmath=True)
 def shifts(pa, cells, h, spacing, coef_dt, surface, out):
     """The shift (m) of every fluid particle into ``out.sx, out.sz`` and its position divergence
     into ``out.div`` (``out``: :class:`ShiftArrays`; 0 for boundary particles).  ``pa``
     (:class:`coastsph.sph.interaction.ParticleArrays`): the state, of which x, z, u, w, rho,
     mass, kind are read; ``cells`` (:class:`coastsph.sph.interaction.CellList`): the cell list
-    it is sorted by (start, xmin, zmin, cell, ncx, ncz are used); ``h`` and ``spacing`` (m);
-    ``coef_dt`` = A dt (s); ``surface``: the divergence below which a particle is at the free
-    surface.  Two passes: the concentration gradient and the divergence of every fluid particle,
-    then the shift, tangential only for a particle at the surface or within 2h of one (the
-    free-surface region of Sun et al. 2017)."""
+    it is sorted by.  ``h`` and ``spacing`` (m); ``coef_dt`` = A dt (s); ``surface``: the
+    divergence below which a particle is at the free surface.  Two passes:
+
+    1. the concentration gradient and the divergence of every fluid particle, each pair
+       evaluated once in the force pass's column sweep (its fixed column blocks, in two
+       phases, so the sums' order and the result do not depend on the thread count);
+    2. the shift, tangential only for a particle at the surface or within 2h of one (the
+       free-surface region of Sun et al. 2017).  A particle looks for surface neighbours only
+       in the cells of its 3 x 3 that hold a surface particle, so the interior does not walk
+       its neighbours again."""
     # parallel loops: arrays taken from the groups by attribute (see GROUPS_IN_PARALLEL in
-    # coastsph.sph.interaction)
+    # coastsph.sph.interaction); the whole groups go to the serial _concentration_column
     x = pa.x
     z = pa.z
     u = pa.u
@@ -84,6 +166,7 @@ def shifts(pa, cells, h, spacing, coef_dt, surface, out):
     cell = cells.cell
     ncx = cells.ncx
     ncz = cells.ncz
+    capacity = cells.capacity
     sx = out.sx
     sz = out.sz
     div = out.div
@@ -98,37 +181,19 @@ def shifts(pa, cells, h, spacing, coef_dt, surface, out):
         sx[a] = 0.0
         sz[a] = 0.0
         div[a] = 0.0
-        if kind[a] != FLUID:
-            continue
-        xa = x[a]
-        za = z[a]
-        gcx = 0.0
-        gcz = 0.0
-        dv = 0.0
-        cx0, cx1, cz0, cz1 = stencil(xa, za, xmin, zmin, inv, ncx, ncz)
-        for cx in range(cx0, cx1):
-            col = cx * ncz
-            for b in range(cell_start[col + cz0], cell_start[col + cz1]):
-                if b == a:
-                    continue
-                dx = xa - x[b]
-                dz = za - z[b]
-                r2 = dx * dx + dz * dz
-                if r2 >= r2max:
-                    continue
-                rr = math.sqrt(r2)
-                vb = mass[b] / rho[b]
-                fac = wendland_fac(rr, h, alpha)       # grad_a W_ab = fac r_ab
-                wr = wendland_w(rr, h, alpha) * iwdp
-                wr2 = wr * wr
-                t = 1.0 + TENSILE_R * wr2 * wr2
-                gcx += vb * t * fac * dx
-                gcz += vb * t * fac * dz
-                dv -= vb * fac * r2
-        sx[a] = gcx
-        sz[a] = gcz
-        div[a] = dv
+    bounds = column_blocks(cell_start, ncx, ncz, N_BLOCKS, kind)
+    nb = bounds.shape[0] - 1
+    for phase in range(2):
+        for k in prange(nb):
+            buf = np.empty(capacity, dtype=np.int64)   # the block's candidate scratch
+            c_first = bounds[k] if phase == 0 else bounds[k + 1] - 1
+            c_end = bounds[k + 1] - 1 if phase == 0 else bounds[k + 1]
+            for c in range(c_first, c_end):
+                _concentration_column(c, x, z, rho, mass, kind, cells, h, alpha, iwdp, sx, sz,
+                                      div, buf)
     # pass 2: the shift; the surface region is read from pass 1's div of the neighbours
+    flag = np.empty(ncx * ncz, dtype=np.int8)
+    _surface_cells(cell_start, kind, div, surface, flag)
     for a in prange(n):
         if kind[a] != FLUID:
             continue
@@ -144,13 +209,18 @@ def shifts(pa, cells, h, spacing, coef_dt, surface, out):
             cx0, cx1, cz0, cz1 = stencil(xa, za, xmin, zmin, inv, ncx, ncz)
             for cx in range(cx0, cx1):
                 col = cx * ncz
-                for b in range(cell_start[col + cz0], cell_start[col + cz1]):
-                    if kind[b] != FLUID or div[b] >= surface:
+                for cz in range(cz0, cz1):
+                    if flag[col + cz] == 0:
                         continue
-                    dx = xa - x[b]
-                    dz = za - z[b]
-                    if dx * dx + dz * dz < r2max:
-                        near = True
+                    for b in range(cell_start[col + cz], cell_start[col + cz + 1]):
+                        if kind[b] != FLUID or div[b] >= surface:
+                            continue
+                        dx = xa - x[b]
+                        dz = za - z[b]
+                        if dx * dx + dz * dz < r2max:
+                            near = True
+                            break
+                    if near:
                         break
                 if near:
                     break
