@@ -110,9 +110,9 @@ class OpenBoundary:
         """Signed distance (m) into the domain from the face."""
         return self.inward * (np.asarray(x, float) - self.x_face)
 
-    def initial_particles(self, level: float | None = None) -> Particles:
+    def initial_particles(self) -> Particles:
         """The buffer at rest: its lattice below the still-water level, hydrostatic."""
-        S = self.level if level is None else level
+        S = self.level
         s, z = np.meshgrid(self._s, self._rows[self._rows < S])
         x = self.x_face + self.inward * s.ravel()
         p = Particles.new(x, z.ravel(), BUFFER, group=0, mass=self.mass)

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .theory import wavenumber
+from .theory import stokes2_amplitude, wavenumber
 
 
 @dataclass
@@ -82,10 +82,7 @@ class IncidentWave:
         th = (self.omegas * tt + self.phases)[:, None] - np.outer(self.ks, x.ravel() - self.x0)
         eta = r * (self.amps @ np.cos(th))
         if self.stokes2:
-            k, d, H = float(self.ks[0]), self.depth, self.stokes2
-            L = 2.0 * math.pi / k
-            a2 = math.pi * H * H / (8.0 * L) * math.cosh(k * d) * (2.0 + math.cosh(2 * k * d)) \
-                / math.sinh(k * d) ** 3
+            a2 = stokes2_amplitude(self.stokes2, float(self.ks[0]), self.depth)
             eta = eta + r * r * a2 * np.cos(2.0 * th[0])
         return eta.reshape(x.shape)
 

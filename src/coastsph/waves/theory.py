@@ -72,14 +72,20 @@ def solitary_profile(x, t, height: float, depth: float, x0: float = 0.0, g: floa
     return height / np.cosh(n * (np.asarray(x, dtype=float) - x0 - c * np.asarray(t, dtype=float))) ** 2
 
 
+def stokes2_amplitude(height: float, k: float, depth: float) -> float:
+    """The second harmonic's amplitude (m) of a Stokes wave of height ``height`` (m) and wave
+    number ``k`` (1/m) in ``depth`` (m): (pi H^2 / 8L) cosh kh (2 + cosh 2kh) / sinh^3 kh."""
+    kh = k * depth
+    L = 2.0 * math.pi / k
+    return math.pi * height ** 2 / (8.0 * L) * math.cosh(kh) * (2.0 + math.cosh(2 * kh)) \
+        / math.sinh(kh) ** 3
+
+
 def stokes2_elevation(x, t, height: float, period: float, depth: float, phase: float = 0.0,
                       g: float = G):
-    """Second-order Stokes surface elevation (m): eta = H/2 cos th + (pi H^2 / 8L)
-    cosh kh (2 + cosh 2kh) / sinh^3 kh cos 2th, th = k x - omega t + phase."""
+    """Second-order Stokes surface elevation (m): eta = H/2 cos th + a2 cos 2th
+    (:func:`stokes2_amplitude`), th = k x - omega t + phase."""
     w = 2.0 * math.pi / period
     k = wavenumber(w, depth, g)
-    L = 2.0 * math.pi / k
     th = k * np.asarray(x, dtype=float) - w * np.asarray(t, dtype=float) + phase
-    kh = k * depth
-    a2 = math.pi * height ** 2 / (8.0 * L) * math.cosh(kh) * (2.0 + math.cosh(2 * kh)) / math.sinh(kh) ** 3
-    return 0.5 * height * np.cos(th) + a2 * np.cos(2 * th)
+    return 0.5 * height * np.cos(th) + stokes2_amplitude(height, k, depth) * np.cos(2 * th)
