@@ -193,3 +193,17 @@ def test_an_impossible_open_end_is_a_one_line_error_naming_its_key(change, key):
         from coastsph.case.load import validate_case
         build(validate_case(d), settle=False)
     assert key in str(e.value) and "\n" not in str(e.value)
+
+
+def test_paddle_distance_imposes_the_wave_the_paddle_makes_that_far_away():
+    import tomllib
+    from coastsph.case.load import validate_case
+    d = tomllib.loads(CASE.read_text())
+    near = build(validate_case(d), settle=False).model.open_boundaries[0].wave
+    d.setdefault("inlet", {})["paddle_distance"] = 0.7
+    far = build(validate_case(d), settle=False).model.open_boundaries[0].wave
+    assert far.x0 == -0.7 and near.x0 == 0.0
+    t = 5.0 + np.linspace(0.0, 3.0, 31)                  # past the smooth start
+    here = np.array([far.elevation(tt, 0.0) for tt in t])
+    there = np.array([near.elevation(tt, 0.7) for tt in t])
+    assert np.allclose(here, there, atol=1e-12) and np.abs(here).max() > 0.01

@@ -10,6 +10,7 @@ replaces the right wall.  The bed goes on under each buffer, flat at its height 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -31,6 +32,13 @@ class InletConfig(OpenEndConfig):
     """``[inlet]``: an open end at x = 0 where the waves of ``[wavemaker]`` (regular, bichromatic,
     irregular or focused; first order, or second-order Stokes for regular waves of
     ``order = 2``) come in from theory, in place of the paddle and the left wall."""
+
+    paddle_distance: float = param(0.0, "m", "where the waves are referred to, seaward of the "
+                                   "inlet: the inlet imposes the paddle's target wave as it "
+                                   "would be this far from the paddle (each component's phase "
+                                   "less k times it), so a flume cut short at its seaward end "
+                                   "keeps the full flume's wave sequence at its gauges (the "
+                                   "smooth start is not delayed)", ge=0.0, le=1e4)
 
 
 class OutletConfig(OpenEndConfig):
@@ -120,7 +128,7 @@ def make(case, level: float, B: float, h: float) -> list:
             inc = None
         if inc is not None:
             if case.inlet is not None:
-                wave = inc
+                wave = dataclasses.replace(inc, x0=-float(case.inlet.paddle_distance))
             omega_k = inc.peak
     for name, cfg, x, inward in ends(case):
         zb = float(bed_z(case, x))
