@@ -207,3 +207,27 @@ def test_paddle_distance_imposes_the_wave_the_paddle_makes_that_far_away():
     here = np.array([far.elevation(tt, 0.0) for tt in t])
     there = np.array([near.elevation(tt, 0.7) for tt in t])
     assert np.allclose(here, there, atol=1e-12) and np.abs(here).max() > 0.01
+
+
+def test_a_sea_s_velocities_are_the_sum_of_its_components():
+    # many components, some in deep water for this depth (k d up to about 30): the compiled sum
+    # against each component's Airy velocity written out
+    rng = np.random.default_rng(2)
+    om = np.linspace(2.0, 30.0, 60)
+    a = rng.uniform(0.0, 0.004, om.size)
+    ph = rng.uniform(0.0, 2 * np.pi, om.size)
+    d = 0.3
+    wave = IncidentWave(a, om, ph, d, x0=-0.4)
+    x = rng.uniform(0.0, 0.3, 40)
+    zr = rng.uniform(-d, 0.02, 40)
+    u, w = wave.velocity(3.0, x, zr)
+    zz = np.clip(zr, -d, 0.0) + d
+    k = np.array([wavenumber(o, d) for o in om])
+    th = om[:, None] * 3.0 + ph[:, None] - k[:, None] * (x[None, :] + 0.4)
+    f = (a * om / np.sinh(k * d))[:, None]
+    ur = np.sum(f * np.cosh(k[:, None] * zz[None, :]) * np.cos(th), axis=0)
+    wr = -np.sum(f * np.sinh(k[:, None] * zz[None, :]) * np.sin(th), axis=0)
+    assert np.abs(ur).max() > 0.01
+    assert np.allclose(u, ur, rtol=1e-12, atol=1e-14) and np.allclose(w, wr, rtol=1e-12, atol=1e-14)
+    eta = wave.elevations(3.0, x)
+    assert np.allclose(eta, np.sum(a[:, None] * np.cos(th), axis=0), atol=1e-14)

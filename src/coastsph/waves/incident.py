@@ -1,4 +1,4 @@
-"""The incident wave's surface and velocities at an open boundary, from theory (pure NumPy).
+"""The incident wave's surface and velocities at an open boundary, from theory.
 
 A sum of linear (Airy) components, each of amplitude a_i (m), angular frequency w_i (rad/s),
 wavenumber k_i (1/m, the linear dispersion relation) and phase p_i (rad), travelling in +x:
@@ -19,6 +19,11 @@ extension; the buffer's top row is at most a wave amplitude above it).  A regula
 
 each with r^2.  The bound second-order waves of a component sea are not imposed (a sea of
 ``order = 2`` is refused at an inlet, :func:`coastsph.case.open_boundaries.incident_from_maker`).
+
+The component sums run in compiled loops (a sea has hundreds of components, and the buffer's
+velocities are imposed after every stage of a step): cosh k(z + d) / sinh kd and
+sinh k(z + d) / sinh kd are evaluated as exp(k(z' - d)) (1 +- exp(-2kz')) / (1 - exp(-2kd))
+with z' = z + d, which neither overflows nor loses digits however deep the water is.
 """
 
 from __future__ import annotations
@@ -27,8 +32,44 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit, prange
 
 from .theory import stokes2_amplitude, wavenumber
+
+
+@njit(parallel=True, cache=True)
+def _component_elevations(amps, omegas, ks, phases, x0, tt, x, out):
+    """out[i] = sum_j a_j cos(w_j tt + p_j - k_j (x_i - x0)) (m)."""
+    for i in prange(x.shape[0]):
+        xi = x[i] - x0
+        s = 0.0
+        for j in range(amps.shape[0]):
+            s += amps[j] * math.cos(omegas[j] * tt + phases[j] - ks[j] * xi)
+        out[i] = s
+
+
+@njit(parallel=True, cache=True)
+def _component_velocities(amps, omegas, ks, phases, depth, x0, tt, x, zz, u, w):
+    """(u, w)[i] = the linear components' velocities (m/s) at x_i and z'_i = zz[i] above the
+    bed (0 <= z' <= depth), unramped."""
+    nc = amps.shape[0]
+    fac = np.empty(nc)           # a w / (1 - exp(-2 k d))
+    for j in range(nc):
+        fac[j] = amps[j] * omegas[j] / (1.0 - math.exp(-2.0 * ks[j] * depth))
+    for i in prange(x.shape[0]):
+        xi = x[i] - x0
+        zi = zz[i]
+        su = 0.0
+        sw = 0.0
+        for j in range(nc):
+            k = ks[j]
+            th = omegas[j] * tt + phases[j] - k * xi
+            q = fac[j] * math.exp(-k * (depth - zi))   # a w exp(k (z' - d)) / (1 - exp(-2kd))
+            e2 = math.exp(-2.0 * k * zi)
+            su += q * (1.0 + e2) * math.cos(th)
+            sw -= q * (1.0 - e2) * math.sin(th)
+        u[i] = su
+        w[i] = sw
 
 
 @dataclass
@@ -53,7 +94,6 @@ class IncidentWave:
         self.omegas = np.ascontiguousarray(self.omegas, float)
         self.phases = np.ascontiguousarray(self.phases, float)
         self.ks = np.atleast_1d(np.asarray(wavenumber(self.omegas, self.depth, self.g), float))
-        self._sinh = np.sinh(self.ks * self.depth)
 
     @property
     def peak(self) -> tuple[float, float]:
@@ -79,11 +119,15 @@ class IncidentWave:
         r = self._ramp(tt)
         if r == 0.0 or x.size == 0:
             return np.zeros(x.shape)
-        th = (self.omegas * tt + self.phases)[:, None] - np.outer(self.ks, x.ravel() - self.x0)
-        eta = r * (self.amps @ np.cos(th))
+        xr = np.ascontiguousarray(x.ravel())
+        eta = np.empty(xr.size)
+        _component_elevations(self.amps, self.omegas, self.ks, self.phases, float(self.x0),
+                              float(tt), xr, eta)
+        eta *= r
         if self.stokes2:
             a2 = stokes2_amplitude(self.stokes2, float(self.ks[0]), self.depth)
-            eta = eta + r * r * a2 * np.cos(2.0 * th[0])
+            th = self.omegas[0] * tt + self.phases[0] - self.ks[0] * (xr - self.x0)
+            eta += r * r * a2 * np.cos(2.0 * th)
         return eta.reshape(x.shape)
 
     def velocity(self, t: float, x: np.ndarray, zr: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -97,11 +141,13 @@ class IncidentWave:
         if r == 0.0 or x.size == 0:
             return u, w
         zz = np.clip(np.asarray(zr, float), -self.depth, 0.0) + self.depth   # z + d >= 0
-        for a, om, k, ph, sh in zip(self.amps, self.omegas, self.ks, self.phases, self._sinh):
-            th = om * tt + ph - k * (x - self.x0)
-            f = r * a * om / sh
-            u += f * np.cosh(k * zz) * np.cos(th)
-            w -= f * np.sinh(k * zz) * np.sin(th)
+        xr = np.ascontiguousarray(x.ravel())
+        uf, wf = np.empty(xr.size), np.empty(xr.size)
+        _component_velocities(self.amps, self.omegas, self.ks, self.phases, float(self.depth),
+                              float(self.x0), float(tt), xr,
+                              np.ascontiguousarray(np.broadcast_to(zz, x.shape).ravel()), uf, wf)
+        u += r * uf.reshape(x.shape)
+        w += r * wf.reshape(x.shape)
         if self.stokes2:
             k, om, H = float(self.ks[0]), float(self.omegas[0]), self.stokes2
             th = 2.0 * (om * tt + float(self.phases[0]) - k * (x - self.x0))
