@@ -319,6 +319,20 @@ def gather_candidates(a, a1, n1, has_next, lo_ptr, x, z, zs, reach, r2max, buf):
     return k, lo_ptr
 
 
+@njit(inline="always", cache=True)
+def column_span(c, cells):
+    """Column ``c`` of ``cells`` (a :class:`CellList`) as a column sweep walks it: its particles
+    a0 .. a1 - 1, whether a column follows it, and that column's end n1 (a1 if none).
+    Returns (a0, a1, has_next, n1)."""
+    start = cells.start
+    col = c * cells.ncz
+    a0 = start[col]
+    a1 = start[col + cells.ncz]
+    has_next = c + 1 < cells.ncx
+    n1 = start[col + 2 * cells.ncz] if has_next else a1
+    return a0, a1, has_next, n1
+
+
 @njit(cache=True)
 def column_blocks(cell_start, ncx, ncz, nblocks, kind):
     """Split the ncx cell columns into at most ``nblocks`` contiguous blocks of about equal work

@@ -29,7 +29,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from .interaction import N_BLOCKS, column_blocks, gather_candidates
+from .interaction import N_BLOCKS, column_blocks, column_span, gather_candidates
 from .kernels import wendland_fac
 from .particles import FLUID
 
@@ -42,18 +42,11 @@ def _sweep_column(c, x, z, du, dw, mass, kind, cells, h, alpha, drho, buf):
     :class:`coastsph.sph.interaction.CellList`: start, ncx, ncz, zs, near and cell as the
     reach); each pair's share goes to both members.  ``buf``: candidate scratch of at least
     ``cells.capacity``.  Not parallel, so the group is read in place."""
-    start = cells.start
-    ncz = cells.ncz
-    ncx = cells.ncx
     zs = cells.zs
     near = cells.near
     reach = cells.cell
     r2max = 4.0 * h * h
-    col = c * ncz
-    a0 = start[col]
-    a1 = start[col + ncz]
-    has_next = c + 1 < ncx
-    n1 = start[col + 2 * ncz] if has_next else a1
+    a0, a1, has_next, n1 = column_span(c, cells)
     lo_ptr = a1
     for a in range(a0, a1):
         if near[a] == 0:
