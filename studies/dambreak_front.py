@@ -6,6 +6,7 @@ under the paper preset with and without its MLS filter (the paper's Fig. 2), and
 one fitted release delay; the laboratory gate takes a finite time to lift).
 
     python studies/dambreak_front.py --dx 0.02
+    python studies/dambreak_front.py --runs "coastal (default)" "coastal, Verlet" --out runs/front_verlet
 
 Page: docs/validation/dambreak_front.md (with its figure dambreak_front.png), and the
 dambreak table of docs/validation.md.
@@ -43,7 +44,9 @@ def rms(front, data, delay=0.0, xmax=3.8):
 
 RUNS = {"coastal (default)": [],
         "paper, MLS": ["physics.preset=paper"],
-        "paper, no filter": ["physics.preset=paper", 'physics.density_filter="none"']}
+        "paper, no filter": ["physics.preset=paper", 'physics.density_filter="none"'],
+        "coastal, Verlet": ['time.scheme="verlet"']}
+DEFAULT_RUNS = ["coastal (default)", "paper, MLS", "paper, no filter"]
 
 
 def main(argv=None):
@@ -51,10 +54,13 @@ def main(argv=None):
     ap.add_argument("--dx", type=float, default=0.02)
     ap.add_argument("--end-time", type=float, default=0.7)
     ap.add_argument("--out", type=Path, default=PAGES)
+    ap.add_argument("--runs", nargs="*", default=DEFAULT_RUNS, choices=list(RUNS),
+                    help="which numerical sets to run (the page's: the first three)")
     a = ap.parse_args(argv)
     a.out.mkdir(parents=True, exist_ok=True)
     fronts, walls = {}, {}
-    for label, sets in RUNS.items():
+    for label in a.runs:
+        sets = RUNS[label]
         t0 = time.perf_counter()
         res = run_case(load_case("dambreak", [f"spacing={a.dx}", f"end_time={a.end_time}",
                                               "output.probes={every=0.005}", "output.images={}",
