@@ -471,9 +471,6 @@ def build_interaction(options: Options | None = None) -> Interaction:
         pr2 = pres.pr2
         irho2 = pres.irho2
         txx, txz, tzz, _ = tau
-        cell_start = cells.start
-        ncx = cells.ncx
-        ncz = cells.ncz
         zs = cells.zs
         near = cells.near
         reach = cells.cell
@@ -493,11 +490,7 @@ def build_interaction(options: Options | None = None) -> Interaction:
         ap_iwdp = prm[P_AP_IWDP]
         r2max = 4.0 * h * h
         cexp = 0.5 * (gam - 1.0)
-        col = c * ncz
-        a0 = cell_start[col]
-        a1 = cell_start[col + ncz]
-        has_next = c + 1 < ncx
-        n1 = cell_start[col + 2 * ncz] if has_next else a1
+        a0, a1, has_next, n1 = column_span(c, cells)
         lo_ptr = a1          # the first particle of column c + 1 within reach below a
         for a in range(a0, a1):
             if near[a] == 0:
