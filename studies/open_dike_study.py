@@ -46,30 +46,8 @@ def cut_case(cut: float) -> str:
     wm.pop("active_absorption", None)
     wm.pop("type", None)
     d["inlet"] = {"paddle_distance": cut}
-    return _toml(d)
-
-
-def _toml(d: dict) -> str:
-    def val(v):
-        if isinstance(v, bool):
-            return "true" if v else "false"
-        if isinstance(v, str):
-            return '"' + v.replace('"', '\\"') + '"'
-        if isinstance(v, list):
-            return "[" + ", ".join(val(x) for x in v) + "]"
-        if isinstance(v, dict):
-            return "{ " + ", ".join(f"{k} = {val(x)}" for k, x in v.items()) + " }"
-        return repr(v)
-    top = [f"{k} = {val(v)}" for k, v in d.items() if not isinstance(v, (dict, list))
-           or (isinstance(v, list) and not (v and isinstance(v[0], dict)))]
-    out = ["\n".join(top)]
-    for k, v in d.items():
-        if isinstance(v, dict):
-            out.append(f"[{k}]\n" + "\n".join(f"{a} = {val(b)}" for a, b in v.items()))
-        elif isinstance(v, list) and v and isinstance(v[0], dict):
-            for item in v:
-                out.append(f"[[{k}]]\n" + "\n".join(f"{a} = {val(b)}" for a, b in item.items()))
-    return "\n\n".join(out) + "\n"
+    import tomli_w
+    return tomli_w.dumps(d)
 
 
 def compare(run: Path, full: Path, cut: float, t_from: float) -> dict:
@@ -100,10 +78,9 @@ def compare(run: Path, full: Path, cut: float, t_from: float) -> dict:
     # theory of the imposed sea (the inlet's IncidentWave, referred to the paddle)
     from coastsph.case.build import build
     from coastsph.case.load import load_case
-    wave = build(load_case(run / "case.toml", trusted=True), settle=False).model \
-        .open_boundaries[0].wave
-    x_open = {p.name: p.x for p in load_case(run / "case.toml", trusted=True).probes
-              if getattr(p, "type", "") == "surface"}
+    case = load_case(run / "case.toml", trusted=True)
+    wave = build(case, settle=False).model.open_boundaries[0].wave
+    x_open = {p.name: p.x for p in case.probes if getattr(p, "type", "") == "surface"}
     dt = float(np.median(np.diff(t)))
     lags = np.arange(-20, 21)
 
